@@ -1,0 +1,71 @@
+"""Front-end driver: source text -> preprocessed text -> AST -> typed AST.
+
+This is the one place that chains the front-end stages; the CLI and the later stages call
+:func:`load_shader` / :func:`compile_source` instead of wiring the stages themselves.
+
+    >>> result = compile_source("void main() { gl_FragColor = vec4(1.0); }", "a.frag")
+    >>> result.ok
+    True
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Mapping
+
+from .diagnostics import DiagnosticSink, SmcheckError
+from . import glsl_ast as A
+
+
+@dataclass
+class FrontendResult:
+    filename: str
+    sources: dict[str, str]  # original texts by file name, for caret excerpts
+    unit: A.TranslationUnit | None  # typed when ``ok``
+    sink: DiagnosticSink = field(default_factory=DiagnosticSink)
+    preprocessed: object | None = None  # preprocess.PreprocessedSource
+
+    @property
+    def ok(self) -> bool:
+        return self.unit is not None and not self.sink.has_errors
+
+
+def compile_source(
+    text: str,
+    filename: str,
+    defines: Mapping[str, str] | None = None,
+    *,
+    typecheck: bool = True,
+) -> FrontendResult:
+    from .preprocess import preprocess
+    from .parse import parse
+
+    sink = DiagnosticSink()
+    result = FrontendResult(filename, {filename: text}, None, sink)
+    try:
+        pre = preprocess(text, filename, defines or {}, sink)
+        result.preprocessed = pre
+        result.sources.update(pre.sources)
+        unit = parse(pre, sink)
+        if unit is not None and typecheck:
+            from .typecheck import check
+
+            unit = check(unit, sink)
+        result.unit = unit
+    except SmcheckError as exc:
+        sink.extend(exc.diagnostics)
+    return result
+
+
+def load_shader(path: str | Path, defines: Mapping[str, str] | None = None) -> FrontendResult:
+    """Read and compile a shader file; unreadable files become diagnostics, not exceptions."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        sink = DiagnosticSink()
+        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+        sink.error(None, f"{path}: cannot read shader: {reason}", code="E-io")
+        return FrontendResult(str(path), {}, None, sink)
+    return compile_source(text, str(path), defines)
