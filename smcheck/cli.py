@@ -8,6 +8,7 @@ numpy or moderngl.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import traceback
 from pathlib import Path
@@ -109,7 +110,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return EXIT_OK
-    except Exception:  # an smcheck bug: say so, keep the trace for the report
-        print("smcheck: internal error (this is a bug in smcheck; please report it):", file=sys.stderr)
-        traceback.print_exc(limit=8, file=sys.stderr)
+    except Exception as exc:  # an smcheck bug, not a user error: say so, distinctly
+        print(f"smcheck: internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        print("smcheck: this is a bug in smcheck; rerun with SMCHECK_TRACEBACK=1 to see where", file=sys.stderr)
+        if os.environ.get("SMCHECK_TRACEBACK"):
+            traceback.print_exc(file=sys.stderr)
         return EXIT_INTERNAL
