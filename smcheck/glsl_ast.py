@@ -10,8 +10,8 @@ golden AST dumps stay readable.
     >>> e = Binary(SPAN, "+", Name(SPAN, "uv"), FloatLit(SPAN, 0.5, "0.5"))
     >>> print(dump(e))
     Binary op='+'
-      Name name='uv'
-      FloatLit value=0.5 text='0.5'
+      left: Name name='uv'
+      right: FloatLit value=0.5 text='0.5'
 """
 
 from __future__ import annotations
@@ -392,7 +392,7 @@ def _dump(node: Any, types: bool, spans: bool, indent: int, out: list[str], labe
     attrs: list[str] = []
     children: list[tuple[str, Any]] = []
     for f in fields(node):
-        if f.name == "span":
+        if f.name == "span" or isinstance(getattr(node, f.name), Span):
             continue
         value = getattr(node, f.name)
         if f.name in ("ty", "ref", "swizzle"):

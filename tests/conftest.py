@@ -1,0 +1,55 @@
+"""Shared pytest fixtures.
+
+``golden(path, text)`` compares ``text`` with ``tests/golden/<path>``; run
+``pytest --update-golden`` to (re)write the files instead, then review the diff with git.
+
+    def test_dump(golden):
+        golden("ast/simple.ast", dump(unit))
+"""
+
+from __future__ import annotations
+
+import difflib
+from pathlib import Path
+from typing import Callable
+
+import pytest
+
+GOLDEN_DIR = Path(__file__).parent / "golden"
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption(
+        "--update-golden",
+        action="store_true",
+        default=False,
+        help="rewrite the files under tests/golden/ with the current output instead of comparing",
+    )
+
+
+@pytest.fixture
+def golden(request: pytest.FixtureRequest) -> Callable[[str, str], None]:
+    """Check ``text`` against the golden file ``tests/golden/<path>`` (a trailing newline is added)."""
+    update = request.config.getoption("--update-golden")
+
+    def check(path: str, text: str) -> None:
+        target = GOLDEN_DIR / path
+        if not text.endswith("\n"):
+            text += "\n"
+        if update:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            target.write_text(text, encoding="utf-8")
+            return
+        if not target.exists():
+            pytest.fail(f"golden file tests/golden/{path} does not exist; run pytest --update-golden to create it")
+        expected = target.read_text(encoding="utf-8")
+        if text != expected:
+            diff = difflib.unified_diff(
+                expected.splitlines(keepends=True),
+                text.splitlines(keepends=True),
+                fromfile=f"golden/{path}",
+                tofile="actual",
+            )
+            pytest.fail("output differs from the golden file (pytest --update-golden rewrites it):\n" + "".join(diff))
+
+    return check
