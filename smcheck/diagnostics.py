@@ -6,11 +6,11 @@ diagnostics in a :class:`DiagnosticSink` and keep going where they can, so one r
 error of a file; :class:`SmcheckError` is raised only when a stage cannot continue at all.
 
     >>> sink = DiagnosticSink()
-    >>> sink.error(Span("a.frag", 3, 5), "undeclared identifier 'uv'", code="E-undeclared")
+    >>> sink.error(Span("a.frag", 3, 7, 3, 9), "'uv': undeclared identifier", code="E-undeclared")
     >>> print(sink.format(sources={"a.frag": "\\n\\n  x = uv;\\n"}))
-    a.frag:3:5: error: undeclared identifier 'uv'
-        x = uv;
-            ^~
+    a.frag:3:7: error: 'uv': undeclared identifier
+          x = uv;
+              ^~
 """
 
 from __future__ import annotations
