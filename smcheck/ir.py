@@ -21,10 +21,12 @@ Data model
 
 A tiny program, as ``format_program`` prints it::
 
-    %1:2 = input texCoord
-    %2:4 = tex2d normalMap, %1
+    %1:2 = input name=texCoord
+    %2:4 = texld dim=2d, sampler=normalMap, %1
     %3:3 = mad %2.xyz, 2.0, -1.0
-    output color0, %3
+    output target=color0, %3
+
+``format_program(p, stable=True)`` numbers Values and Locals by first appearance, for golden files.
 """
 
 from __future__ import annotations
@@ -214,14 +216,14 @@ def instructions(block: Block) -> Iterator[Inst]:
 _XYZW = "xyzw"
 
 
-def format_src(src: Src) -> str:
+def format_src(src: Src, ids: dict | None = None) -> str:
     if isinstance(src.ref, Const):
         vals = src.ref.values
         if src.swizzle is not None:
             vals = tuple(vals[i] for i in src.swizzle)
         text = _fmt_const(vals)
     else:
-        text = repr(src.ref)
+        text = _name(src.ref, ids)
         if src.swizzle is not None:
             text += "." + "".join(_XYZW[i] for i in src.swizzle)
     if src.abs:
@@ -236,32 +238,44 @@ def _fmt_const(vals: tuple[float, ...]) -> str:
     return parts[0] if len(parts) == 1 else "(" + ", ".join(parts) + ")"
 
 
-def _fmt_attr(value: Any) -> str:
+def _name(obj: Any, ids: dict | None) -> str:
+    """``%id`` / ``$name.id``; with ``ids``, numbers handed out in order of first appearance."""
+    if ids is None:
+        return repr(obj)
+    if id(obj) not in ids:
+        ids["next"] = ids.get("next", 0) + 1
+        ids[id(obj)] = ids["next"]
+        ids[("keep", id(obj))] = obj  # keep the object alive so its id() stays unique
+    n = ids[id(obj)]
+    return f"${obj.name}.{n}" if isinstance(obj, Local) else f"%{n}"
+
+
+def _fmt_attr(value: Any, ids: dict | None = None) -> str:
     if isinstance(value, tuple) and all(isinstance(v, int) for v in value):
         return "." + "".join(_XYZW[i] for i in value)
-    return str(value) if not isinstance(value, Local) else repr(value)
+    return str(value) if not isinstance(value, Local) else _name(value, ids)
 
 
-def format_inst(inst: Inst) -> str:
+def format_inst(inst: Inst, ids: dict | None = None) -> str:
     op = inst.op + ("_sat" if inst.sat else "") + ("_pp" if inst.partial else "")
-    parts = [f"{k}={_fmt_attr(v)}" for k, v in sorted(inst.attrs.items())]
-    parts += [format_src(a) for a in inst.args]
-    lhs = f"{inst.result!r}:{inst.result.width} = " if inst.result is not None else ""
+    parts = [f"{k}={_fmt_attr(v, ids)}" for k, v in sorted(inst.attrs.items())]
+    parts += [format_src(a, ids) for a in inst.args]
+    lhs = f"{_name(inst.result, ids)}:{inst.result.width} = " if inst.result is not None else ""
     return f"{lhs}{op} {', '.join(parts)}".rstrip()
 
 
-def format_block(block: Block, indent: int = 0) -> list[str]:
+def format_block(block: Block, indent: int = 0, ids: dict | None = None) -> list[str]:
     pad = "  " * indent
     lines: list[str] = []
     for item in block.items:
         if isinstance(item, Inst):
-            lines.append(pad + format_inst(item))
+            lines.append(pad + format_inst(item, ids))
         elif isinstance(item, If):
-            lines.append(f"{pad}if {format_src(item.cond)} {{")
-            lines += format_block(item.then, indent + 1)
+            lines.append(f"{pad}if {format_src(item.cond, ids)} {{")
+            lines += format_block(item.then, indent + 1, ids)
             if item.otherwise.items:
                 lines.append(pad + "} else {")
-                lines += format_block(item.otherwise, indent + 1)
+                lines += format_block(item.otherwise, indent + 1, ids)
             lines.append(pad + "}")
         elif isinstance(item, Loop):
             bounds = []
@@ -270,15 +284,15 @@ def format_block(block: Block, indent: int = 0) -> list[str]:
             if item.max_trips is not None:
                 bounds.append(f"max={item.max_trips}")
             lines.append(f"{pad}loop {' '.join(bounds)}{' ' if bounds else ''}{{")
-            lines += format_block(item.body, indent + 1)
+            lines += format_block(item.body, indent + 1, ids)
             if item.continuing.items:
                 lines.append(pad + "} continuing {")
-                lines += format_block(item.continuing, indent + 1)
+                lines += format_block(item.continuing, indent + 1, ids)
             lines.append(pad + "}")
         else:
             lines.append(pad + type(item).__name__.lower())
     return lines
 
 
-def format_program(program: Program) -> str:
-    return "\n".join(format_block(program.body))
+def format_program(program: Program, *, stable: bool = False) -> str:
+    return "\n".join(format_block(program.body, ids={} if stable else None))

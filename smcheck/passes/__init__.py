@@ -1,0 +1,69 @@
+"""The IR passes, one per module, and the pipeline each profile runs.
+
+Every pass is ``run(program, ctx) -> bool`` (True if it changed anything) and is tested on its own
+(tests/test_passes.py); :func:`run_pipeline` can check the IR after every pass and names the pass
+that broke it.  The pipelines (docs/ir.md explains the order):
+
+* ps_2_0 / ps_2_a / ps_2_b: specialise, cleanup*, unroll, cleanup*, ifconvert, cleanup*,
+  selects, madfuse, modifiers, cleanup*.  No If or Loop survives.
+* ps_3_0: the same without unroll; ifconvert only flattens Ifs free of loops and breaks, and the
+  _abs source modifier is used.
+
+``cleanup*`` = mem2reg, fold, copyprop, cse, dce repeated until nothing changes.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+from .. import ir
+from . import (copyprop, cse, dce, fold, ifconvert, madfuse, mem2reg, modifiers, selects, specialise,
+               unroll)
+from .util import PassContext
+
+Pass = Callable[[ir.Program, PassContext], bool]
+FLOW_CONTROL_PROFILES = {"ps_3_0"}
+ABS_MODIFIER_PROFILES = {"ps_3_0"}
+PROFILES = ("ps_2_0", "ps_2_a", "ps_2_b", "ps_3_0")
+
+CLEANUP = (mem2reg, fold, copyprop, cse, dce)
+
+
+def context_for(profile: str, constants: dict | None = None, sink=None) -> PassContext:
+    ctx = PassContext(profile, profile in FLOW_CONTROL_PROFILES, profile in ABS_MODIFIER_PROFILES,
+                      dict(constants or {}))
+    if sink is not None:
+        ctx.sink = sink
+    return ctx
+
+
+def pipeline_for(profile: str) -> list:
+    """The stages for ``profile``: pass modules, or tuples of modules run to a fixed point."""
+    if profile not in PROFILES:
+        raise ValueError(f"unknown profile {profile!r}")
+    stages: list = [specialise, CLEANUP]
+    if profile not in FLOW_CONTROL_PROFILES:
+        stages += [unroll, CLEANUP]
+    stages += [ifconvert, CLEANUP, selects, madfuse, modifiers, CLEANUP]
+    return stages
+
+
+def run_pipeline(program: ir.Program, ctx: PassContext, *, check: bool = False, max_rounds: int = 12) -> ir.Program:
+    from ..ircheck import check_program
+
+    def apply(module) -> bool:
+        changed = module.run(program, ctx)
+        if check:
+            check_program(program, after=module.NAME)
+        return changed
+
+    for stage in pipeline_for(ctx.profile):
+        if isinstance(stage, tuple):
+            for _ in range(max_rounds):
+                if not any([apply(m) for m in stage]):
+                    break
+        else:
+            apply(stage)
+    program.profile = ctx.profile
+    check_program(program, after="pipeline", flow_control=ctx.flow_control)
+    return program

@@ -1,0 +1,73 @@
+"""Multiply-add fusion: a ``mul`` read once, by an ``add`` in the same block, becomes one ``mad``;
+``(x + c1) * c2`` with constants becomes ``mad x, c2, c1*c2`` (smoothstep's scale, fxc-style)::
+
+    %3:3 = mul %1, %2              ->   (gone)
+    %4:3 = add %3, %0              ->   %4:3 = mad %1, %2, %0
+    %6:1 = add %5, -0.25           ->   (gone)
+    %7:1 = mul_sat %6, 4.0         ->   %7:1 = mad_sat %5, 4.0, -1.0
+"""
+
+from __future__ import annotations
+
+from .. import ir
+from ..ir import Inst, Src, Value
+from .fold import evaluate_const
+from .util import PassContext, blocks, compose, const_values, negate, use_counts, widen
+
+NAME = "madfuse"
+
+
+def run(program: ir.Program, ctx: PassContext) -> bool:
+    counts = use_counts(program)
+    changed = False
+    for block in blocks(program.body):
+        local_defs = {i.result: i for i in block.items if isinstance(i, Inst) and i.result is not None}
+        for inst in block.items:
+            if isinstance(inst, Inst) and inst.op == "add":
+                changed |= _fuse_add(inst, local_defs, counts)
+            elif isinstance(inst, Inst) and inst.op == "mul":
+                changed |= _fuse_scaled_offset(inst, local_defs, counts)
+    return changed
+
+
+def _single_use_def(src, local_defs, counts, op: str) -> Inst | None:
+    if not isinstance(src.ref, Value) or src.abs:
+        return None
+    inst = local_defs.get(src.ref)
+    if inst is None or inst.op != op or inst.sat or counts.get(inst.result, 0) != 1:
+        return None
+    return inst
+
+
+def _fuse_add(add: Inst, local_defs, counts) -> bool:
+    for pos in (0, 1):
+        use, other = add.args[pos], add.args[1 - pos]
+        mul = _single_use_def(use, local_defs, counts, "mul")
+        if mul is None:
+            continue
+        width = mul.result.width
+        a = compose(use, widen(mul.args[0], width))  # carries the use's negation
+        b = compose(Src(use.ref, use.swizzle), widen(mul.args[1], width))
+        add.op, add.args = "mad", (a, b, other)
+        counts[mul.result] = 0
+        return True
+    return False
+
+
+def _fuse_scaled_offset(mul: Inst, local_defs, counts) -> bool:
+    for pos in (0, 1):
+        use, scale = mul.args[pos], mul.args[1 - pos]
+        add = _single_use_def(use, local_defs, counts, "add")
+        if add is None or use.neg or const_values(scale) is None:
+            continue
+        consts = [i for i in (0, 1) if const_values(add.args[i]) is not None]
+        if not consts:
+            continue
+        width = mul.result.width
+        x = compose(use, widen(add.args[1 - consts[0]], add.result.width))
+        offset = compose(use, widen(add.args[consts[0]], add.result.width))
+        product = evaluate_const("mul", (widen(offset, width), widen(scale, width)), False, width)
+        mul.op, mul.args = "mad", (x, scale, product)
+        counts[add.result] = 0
+        return True
+    return False

@@ -1,0 +1,173 @@
+"""Compare lowering: the compare helpers become ps instructions, the way fxc writes them.
+
+ps_2_0 has no set-on-compare, so a select on a compare reads the difference directly, and a
+compare used as a number becomes ``add`` + ``cmp``::
+
+    %3:1 = sge %1, %2              ->   %7:1 = add %1, -%2
+    %4:3 = cmp -%3, %a, %b         ->   %4:3 = cmp %7, %b, %a
+    %5:1 = slt %1, 0.5             ->   %8:1 = add %1, -0.5 ; %5:1 = cmp %8, 0.0, 1.0
+
+``seq`` / ``sne`` test ``-|a-b| >= 0`` (ps_2_x: ``-(a-b)^2``, as they lack the _abs modifier).
+In ps_3_0 a compare whose only readers are If conditions stays: it becomes ``if_comp`` / ``break_comp``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from .. import ir
+from ..ir import Block, If, Inst, Loop, Src, Value
+from ..ops import COMPARE_OPS
+from .util import (PassContext, const_src, const_values, definitions, is_const, negate, new_inst, substitute,
+                   use_counts, widen)
+
+NAME = "selects"
+
+
+def run(program: ir.Program, ctx: PassContext) -> bool:
+    changed = _boolean_peepholes(program)
+    defs = definitions(program)
+    for block in _blocks(program.body):  # first every select reads its compare's difference...
+        items: list = []
+        for item in block.items:
+            if isinstance(item, Inst) and item.op == "cmp":
+                fused = _fuse_select(item, defs, ctx)
+                changed |= len(fused) > 1 or fused[0] is not item
+                items += fused
+                continue
+            items.append(item)
+        block.items = items
+    counts = use_counts(program)
+    if_only = _compares_read_only_by_ifs(program, ctx)
+    for block in _blocks(program.body):  # ...then the compares still read become add + cmp
+        items = []
+        for item in block.items:
+            if (isinstance(item, Inst) and item.op in COMPARE_OPS and item.result not in if_only
+                    and counts.get(item.result, 0) > 0):
+                items += _expand_compare(item, ctx)
+                changed = True
+                continue
+            items.append(item)
+        block.items = items
+    return changed
+
+
+def _boolean_peepholes(program: ir.Program) -> bool:
+    """With a weight known to be 0 or 1, ``lrp`` is a select and ``max(0, b)`` is ``b``.
+
+    fxc proves the same of its flags (steep parallax's ``found``): a select costs one slot, lrp two.
+    """
+    defs = definitions(program)
+    memo: dict = {}
+    mapping: dict[Value, Src] = {}
+    changed = False
+    for inst in ir.instructions(program.body):
+        if inst.op == "lrp" and _is_boolean(inst.args[0], defs, memo):
+            t, y, x = inst.args
+            width = inst.result.width
+            inst.op, inst.args = "cmp", (widen(negate(t), width), widen(x, width), widen(y, width))
+            changed = True
+        elif inst.op == "max" and not inst.sat:
+            for pos in (0, 1):
+                if is_const(inst.args[pos], 0.0) and _is_boolean(inst.args[1 - pos], defs, memo):
+                    mapping[inst.result] = widen(inst.args[1 - pos], inst.result.width)
+                    break
+    return substitute(program, mapping) or changed
+
+
+def _is_boolean(src: Src, defs: dict, memo: dict, depth: int = 0) -> bool:
+    """Whether every component ``src`` reads is 0.0 or 1.0 (``neg`` allowed only on constants)."""
+    vals = const_values(src)
+    if vals is not None:
+        return all(v in (0.0, 1.0) for v in vals)
+    if src.neg or depth > 32:
+        return False
+    inst = defs.get(src.ref)
+    if inst is None:
+        return False
+    if inst in memo:
+        return memo[inst]
+    memo[inst] = False  # cycles cannot happen in SSA, but keep the recursion finite
+    a = inst.args
+    if inst.op in COMPARE_OPS:
+        result = True
+    elif inst.op == "cmp":
+        result = _is_boolean(a[1], defs, memo, depth + 1) and _is_boolean(a[2], defs, memo, depth + 1)
+    elif inst.op in ("max", "min", "mul"):
+        result = all(_is_boolean(x, defs, memo, depth + 1) for x in a)
+    elif inst.op == "add":  # 1 - b
+        result = any(is_const(a[i], 1.0) and a[1 - i].neg and _is_boolean(replace(a[1 - i], neg=False), defs, memo,
+                                                                              depth + 1) for i in (0, 1))
+    elif inst.op == "mov" and not inst.sat or inst.op == "vec":
+        result = all(_is_boolean(x, defs, memo, depth + 1) for x in a)
+    else:
+        result = False
+    memo[inst] = result
+    return result
+
+
+def _blocks(block: Block):
+    from .util import blocks
+
+    return list(blocks(block))
+
+
+def _compares_read_only_by_ifs(program: ir.Program, ctx: PassContext) -> set:
+    if not ctx.flow_control:
+        return set()
+    read_by_inst = {a.ref for i in ir.instructions(program.body) for a in i.args}
+    read_by_if = {item.cond.ref for item in ir.walk(program.body) if isinstance(item, If)}
+    return read_by_if - read_by_inst
+
+
+def _difference(compare: Inst, ctx: PassContext, *, equality: bool) -> tuple[list[Inst], Src]:
+    """Instructions computing the value whose sign decides ``compare``, and that value."""
+    a, b = compare.args
+    out: list[Inst] = []
+    if is_const(b, 0.0):
+        d = a
+    elif is_const(a, 0.0):
+        d = negate(b)
+    else:
+        width = max(a.width, b.width)
+        sub = new_inst("add", (widen(a, width), widen(negate(b), width)), width, span=compare.span)
+        out.append(sub)
+        d = Src(sub.result)
+    if not equality:
+        return out, d
+    if ctx.abs_modifier:
+        return out, replace(d, abs=True, neg=True)
+    square = new_inst("mul", (d, d), d.width, span=compare.span)
+    out.append(square)
+    return out, Src(square.result, neg=True)
+
+
+def _decide(op: str, when_true: Src, when_false: Src) -> tuple[Src, Src]:
+    """(value if the difference test >= 0, value otherwise) for compare ``op``."""
+    return (when_false, when_true) if op in ("slt", "sne") else (when_true, when_false)
+
+
+def _fuse_select(item: Inst, defs: dict[Value, Inst], ctx: PassContext) -> list[Inst]:
+    pred, x, y = item.args
+    compare = defs.get(pred.ref) if isinstance(pred.ref, Value) else None
+    if compare is None or compare.op not in COMPARE_OPS or not pred.neg or pred.abs:
+        return [item]
+    if pred.swizzle is not None and compare.result.width > 1 and len(set(pred.components)) != 1:
+        return [item]
+    if compare.result.width > 1 and pred.swizzle is not None:
+        return [item]
+    # cmp(-s, x, y) = s ? y : x
+    pre, d = _difference(compare, ctx, equality=compare.op in ("seq", "sne"))
+    ge, lt = _decide(compare.op, y, x)
+    width = item.result.width
+    item.args = (widen(d, width), widen(ge, width), widen(lt, width))
+    return pre + [item]
+
+
+def _expand_compare(item: Inst, ctx: PassContext) -> list[Inst]:
+    pre, d = _difference(item, ctx, equality=item.op in ("seq", "sne"))
+    ge, lt = _decide(item.op, const_src([1.0]), const_src([0.0]))
+    width = item.result.width
+    item.op = "cmp"
+    item.args = (widen(d, width), widen(ge, width), widen(lt, width))
+    return pre + [item]

@@ -1,0 +1,128 @@
+"""Full loop unrolling for the profiles without flow control (ps_2_0, ps_2_a, ps_2_b).
+
+A loop with a known trip count (or a known bound, ``max_trips``) is replaced by that many copies of
+its body and continuing block, each with fresh Values.  A loop whose count cannot be known is a
+located error, worded as Microsoft's compiler words it (X3511).
+
+``break`` and ``continue`` become predication: a local ``active`` (cleared by break) and ``go``
+(this iteration still running) guard every statement with an effect (stores, texkill, nested
+Ifs), so the following if-conversion turns them into selects.  Pure instructions stay unguarded:
+the profile computes them anyway, and their Values stay visible to the rest of the body::
+
+    loop max=2 {                          store $active, 1.0
+      if %c { break }            ->       %a = load $active ; store $go, %a
+      %x = add ...                        %g = load $go ; if %g { if %c { store $active, 0.0 ; store $go, 0.0 } }
+      store $h, %x                        %x = add ...
+    }                                     %g2 = load $go ; if %g2 { store $h, %x }
+                                          ... (second copy)
+"""
+
+from __future__ import annotations
+
+from .. import ir
+from ..diagnostics import SmcheckError
+from ..ir import Block, Break, Continue, If, Inst, Local, Loop, Return, Src
+from ..ops import OPS
+from .util import PassContext, clone_block, const_src, contains
+
+NAME = "unroll"
+MAX_UNROLL = 1024  # iterations; beyond this fxc gives up as well
+X3511 = "unable to unroll loop, loop does not appear to terminate in a timely manner"
+
+
+def run(program: ir.Program, ctx: PassContext) -> bool:
+    if ctx.flow_control:
+        return False
+    return _unroll_block(program.body, program)
+
+
+def _unroll_block(block: Block, program: ir.Program) -> bool:
+    changed = False
+    items: list = []
+    for item in block.items:
+        if isinstance(item, If):
+            changed |= _unroll_block(item.then, program) | _unroll_block(item.otherwise, program)
+        elif isinstance(item, Loop):
+            _unroll_block(item.body, program)  # innermost first
+            _unroll_block(item.continuing, program)
+            items += unroll(item, program)
+            changed = True
+            continue
+        items.append(item)
+    block.items = items
+    return changed
+
+
+def unroll(loop: Loop, program: ir.Program) -> list:
+    count = loop.trip_count if loop.trip_count is not None else loop.max_trips
+    if count is None:
+        raise SmcheckError.at(loop.span, X3511, code="X3511")
+    if count > MAX_UNROLL:
+        raise SmcheckError.at(loop.span, f"{X3511} ({count} iterations)", code="X3511")
+    if not contains(loop.body, (Break, Continue, Return)):
+        items: list = []
+        for _ in range(count):
+            items += clone_block(loop.body, {}).items + clone_block(loop.continuing, {}).items
+        return items
+    return _unroll_masked(loop, count, program)
+
+
+def _unroll_masked(loop: Loop, count: int, program: ir.Program) -> list:
+    active = Local("active", 1)
+    go = Local("go", 1)
+    program.locals += [active, go]
+    flags = _Flags(active, go, loop.span)
+    items: list = [flags.store(active, 1.0)]
+    for _ in range(count):
+        a = flags.load(active)
+        items += [a, Inst("store", (Src(a.result),), attrs={"local": go}, span=loop.span)]
+        items += flags.guard_each(clone_block(loop.body, {}).items)
+        if loop.continuing.items:
+            a2 = flags.load(active)
+            items += [a2, If(Src(a2.result), clone_block(loop.continuing, {}), span=loop.span)]
+    return items
+
+
+class _Flags:
+    def __init__(self, active: Local, go: Local, span):
+        self.active, self.go, self.span = active, go, span
+
+    def load(self, local: Local) -> Inst:
+        return Inst("load", (), ir.Value(1, local.name), attrs={"local": local}, span=self.span)
+
+    def store(self, local: Local, value: float) -> Inst:
+        return Inst("store", (const_src([value]),), attrs={"local": local}, span=self.span)
+
+    def guard_each(self, items: list) -> list:
+        """Top-level body items: pure instructions stay (their Values must stay visible to the
+        rest of the body); everything with an effect runs under ``if go``."""
+        out: list = []
+        for item in items:
+            if isinstance(item, Inst) and OPS[item.op].pure:
+                out.append(item)
+                continue
+            g = self.load(self.go)
+            out += [g, If(Src(g.result), Block(self.mask([item])), span=self.span)]
+            if isinstance(item, (Break, Continue, Return)):
+                break
+        return out
+
+    def mask(self, items: list) -> list:
+        out: list = []
+        for index, item in enumerate(items):
+            if isinstance(item, (Break, Return)):
+                return out + [self.store(self.active, 0.0), self.store(self.go, 0.0)]
+            if isinstance(item, Continue):
+                return out + [self.store(self.go, 0.0)]
+            if isinstance(item, If):
+                leaves = contains(item.then, (Break, Continue, Return)) or contains(
+                    item.otherwise, (Break, Continue, Return))
+                out.append(If(item.cond, Block(self.mask(item.then.items)),
+                              Block(self.mask(item.otherwise.items)), item.span))
+                rest = items[index + 1:]
+                if leaves and rest:
+                    g = self.load(self.go)
+                    return out + [g, If(Src(g.result), Block(self.mask(rest)), span=self.span)]
+                continue
+            out.append(item)
+        return out

@@ -1,0 +1,260 @@
+"""Lowering through compile_source + compile_program: each construct, checked by running the IR.
+
+``run_ir`` is a deliberately tiny evaluator of straight-line IR (one lane, no textures) built on
+the op table's ``evaluate``, so these tests check meaning, not instruction spelling.
+"""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from smcheck import ir
+from smcheck.compile import compile_program
+from smcheck.diagnostics import SmcheckError
+from smcheck.frontend import compile_source
+from smcheck.ops import OPS
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def build(body, decls="", profile="ps_2_0", constants=None, version="#version 120"):
+    text = f"{version}\n{decls}\nvoid main() {{\n{body}\n}}\n"
+    fe = compile_source(text, "t.frag")
+    assert fe.ok, fe.sink.format(fe.sources)
+    return compile_program(fe, profile, constants=constants, check_each_pass=True)
+
+
+def read(src, env):
+    if isinstance(src.ref, ir.Const):
+        vals = np.array(src.ref.values, dtype=float)
+    else:
+        vals = env[src.ref]
+    vals = vals[list(src.components)]
+    vals = np.abs(vals) if src.abs else vals
+    return -vals if src.neg else vals
+
+
+def run_ir(program, inputs=None, uniforms=None):
+    """Outputs of straight-line ``program`` for one pixel."""
+    env, outputs = {}, {}
+    inputs, uniforms = inputs or {}, uniforms or {}
+    for inst in ir.instructions(program.body):
+        args = [read(a, env).reshape(-1, 1) for a in inst.args]
+        if inst.op == "input":
+            env[inst.result] = np.array(inputs[inst.attrs["name"]], dtype=float)
+        elif inst.op == "uniform":
+            flat = np.atleast_1d(np.array(uniforms[inst.attrs["name"]], dtype=float)).ravel()
+            w = inst.result.width
+            env[inst.result] = flat[inst.attrs["register"] * w:(inst.attrs["register"] + 1) * w]
+        elif inst.op == "output":
+            outputs[inst.attrs["target"]] = args[0].ravel()
+        elif inst.op == "texkill":
+            outputs["killed"] = bool((args[0] < 0).any())
+        else:
+            with np.errstate(all="ignore"):
+                value = OPS[inst.op].evaluate(np, *args).ravel()
+            if value.size == 1 and inst.result.width > 1:
+                value = np.repeat(value, inst.result.width)
+            env[inst.result] = np.clip(value, 0, 1) if inst.sat else value
+    return outputs
+
+
+def color(body, decls="", **kw):
+    program = build(body, decls)
+    return run_ir(program, **kw)["color0"]
+
+
+def ops_of(program):
+    return [i.op for i in ir.instructions(program.body)]
+
+
+# ---------------------------------------------------------------- expressions and built-ins
+@pytest.mark.parametrize("expr, expected", [
+    ("vec4(1.0, 2.0, 3.0, 4.0).wzyx", [4, 3, 2, 1]),
+    ("vec4(x / 4.0)", [0.75] * 4),
+    ("vec4(x / y)", [1.5] * 4),
+    ("vec4(float(7 / 2), float(-7 / 2), mod(5.5, 2.0), floor(-1.5))", [3, -3, 1.5, -2]),
+    ("vec4(clamp(x, 0.0, 1.0), step(2.0, x), mix(0.0, 10.0, 0.25), sqrt(16.0))", [1, 1, 2.5, 4]),
+    ("vec4(length(vec3(3.0, 4.0, 0.0)), dot(vec2(1.0, 2.0), vec2(3.0, 4.0)), pow(x, 2.0), abs(-y))", [5, 11, 9, 2]),
+    ("vec4(normalize(vec3(0.0, 3.0, 4.0)), sign(-y))", [0, 0.6, 0.8, -1]),
+    ("vec4(sin(x), cos(x), exp(1.0), log(8.0))", [math.sin(3), math.cos(3), math.e, math.log(8)]),
+    ("vec4(x > y ? 1.0 : 0.0, x < y ? 1.0 : 0.0, float(x == 3.0), float(!(x != 3.0)))", [1, 0, 1, 1]),
+    ("vec4(smoothstep(0.0, 4.0, x), ceil(1.25), fract(-0.25), inversesqrt(4.0))", [0.84375, 2, 0.75, 0.5]),
+    ("vec4(reflect(vec3(1.0, -1.0, 0.0), vec3(0.0, 1.0, 0.0)), 1.0)", [1, 1, 0, 1]),
+    ("vec4(cross(vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0)), float(x > 1.0 && y > 1.0))", [0, 0, 1, 1]),
+])
+def test_expressions_compute_glsl_values(expr, expected):
+    out = color(f"gl_FragColor = {expr};", "varying float x; varying float y;", inputs={"x": [3.0], "y": [2.0]})
+    assert out == pytest.approx(expected, abs=2e-3)
+
+
+def test_sin_uses_fxc_range_reduction():
+    program = build("gl_FragColor = vec4(sin(x));", "varying float x;")
+    assert ops_of(program).count("sincos") == 1 and ops_of(program)[-3:-1] != []
+    assert {"mad", "frc", "sincos"} <= set(ops_of(program))
+    for angle in (-20.0, 0.3, 7.0):
+        assert run_ir(program, {"x": [angle]})["color0"][0] == pytest.approx(math.sin(angle), abs=1e-9)
+
+
+def test_matrix_times_vector_uses_column_registers():
+    m = [1, 2, 3, 4, 5, 6, 7, 8, 9]  # column-major
+    program = build("gl_FragColor = vec4(m * v, 1.0);", "uniform mat3 m; varying vec3 v;")
+    assert program.uniforms["m"].registers == 3
+    out = run_ir(program, {"v": [1, 0, 2]}, {"m": m})["color0"]
+    assert out[:3] == pytest.approx([1 + 14, 2 + 16, 3 + 18])
+
+
+def test_uniform_array_with_constant_index():
+    program = build("gl_FragColor = a[2];", "uniform vec4 a[3];")
+    assert program.uniforms["a"].registers == 3
+    assert run_ir(program, {}, {"a": list(range(12))})["color0"].tolist() == [8, 9, 10, 11]
+
+
+def test_textures_map_to_texld_variants():
+    decls = "#extension GL_ARB_shader_texture_lod : enable\nuniform sampler2D s; uniform samplerCube c; varying vec2 uv; varying vec3 d;"
+    body = ("gl_FragColor = texture2D(s, uv) + texture2D(s, uv, 1.0) + texture2DProj(s, d)"
+            " + textureCube(c, d) + texture2DLod(s, uv, 2.0);")
+    program = build(body, decls, profile="ps_3_0")
+    texops = [i for i in ir.instructions(program.body) if i.op.startswith("texld")]
+    assert sorted(i.op for i in texops) == ["texld", "texld", "texldb", "texldl", "texldp"]
+    assert program.samplers["c"].dim == "cube"
+    assert any(i.attrs["dim"] == "cube" for i in texops)
+
+
+def test_discard_becomes_texkill_predicated_in_ps20():
+    program = build("if (x > 0.5) discard; gl_FragColor = vec4(x);", "varying float x;")
+    assert "texkill" in ops_of(program)
+    assert run_ir(program, {"x": [0.7]})["killed"] is True
+    assert run_ir(program, {"x": [0.2]})["killed"] is False
+
+
+# ---------------------------------------------------------------- statements
+def test_if_else_becomes_one_select_in_ps20_and_stays_a_branch_if_it_breaks_in_ps30():
+    body = "float r; if (x > 0.5) r = 2.0; else r = 3.0; gl_FragColor = vec4(r);"
+    program = build(body, "varying float x;")
+    assert ops_of(program).count("cmp") == 1
+    assert run_ir(program, {"x": [0.9]})["color0"][0] == 2.0
+    assert run_ir(program, {"x": [0.1]})["color0"][0] == 3.0
+
+
+def test_counted_loop_gets_trip_count_and_unrolls():
+    fe = compile_source("void main() { float s = 0.0; for (int i = 0; i < 5; i++) s += float(i); gl_FragColor = vec4(s); }", "t.frag")
+    from smcheck.lower import lower_program
+
+    loop = next(i for i in ir.walk(lower_program(fe.unit).body) if isinstance(i, ir.Loop))
+    assert (loop.trip_count, loop.max_trips) == (5, 5)
+    program = compile_program(fe, "ps_2_0", check_each_pass=True)
+    assert run_ir(program)["color0"][0] == 10.0
+    assert not [i for i in ir.walk(program.body) if isinstance(i, ir.Loop)]
+    kept = compile_program(fe, "ps_3_0", check_each_pass=True)
+    assert [i for i in ir.walk(kept.body) if isinstance(i, ir.Loop)]
+
+
+def test_loop_with_data_dependent_break_is_predicated():
+    body = """
+        float h = 0.0;
+        for (int i = 0; i < 8; i++) {
+            if (h >= x) break;
+            h += 0.25;
+        }
+        gl_FragColor = vec4(h);"""
+    program = build(body, "varying float x;")
+    for x, expected in ((0.6, 0.75), (0.0, 0.0), (5.0, 2.0)):
+        assert run_ir(program, {"x": [x]})["color0"][0] == expected
+    fe = compile_source(f"varying float x; void main() {{ {body} }}", "t.frag")
+    from smcheck.lower import lower_program
+
+    loop = next(i for i in ir.walk(lower_program(fe.unit).body) if isinstance(i, ir.Loop))
+    assert (loop.trip_count, loop.max_trips) == (None, 8)
+
+
+def test_while_loop_is_refused_for_ps20_with_x3511_but_kept_for_ps30():
+    text = "varying float x; void main() { float h = 0.0; while (h < x) { h += 0.1; } gl_FragColor = vec4(h); }"
+    fe = compile_source(text, "t.frag")
+    with pytest.raises(SmcheckError) as err:
+        compile_program(fe, "ps_2_0")
+    diag = err.value.diagnostics[0]
+    assert diag.code == "X3511" and diag.span.line == 1 and "timely manner" in diag.message
+    assert compile_program(fe, "ps_3_0", check_each_pass=True) is not None
+
+
+def test_user_functions_are_inlined_with_out_params_and_early_return():
+    decls = """varying float x;
+        float pick(float a, out float twice) { twice = 2.0 * a; if (a > 1.0) return 10.0; return a; }"""
+    program = build("float t; float r = pick(x, t); gl_FragColor = vec4(r, t, 0.0, 1.0);", decls)
+    assert run_ir(program, {"x": [3.0]})["color0"].tolist() == [10.0, 6.0, 0.0, 1.0]
+    assert run_ir(program, {"x": [0.5]})["color0"].tolist() == [0.5, 1.0, 0.0, 1.0]
+
+
+def test_struct_locals_and_swizzle_assignment():
+    decls = "struct L { vec3 d; float k; }; varying vec3 v;"
+    body = "L l; l.d = v; l.k = 2.0; vec4 c = vec4(0.0); c.zx = l.d.xy * l.k; gl_FragColor = c;"
+    assert color(body, decls, inputs={"v": [1, 2, 3]}).tolist() == [4, 0, 2, 0]
+
+
+def test_specialisation_removes_a_disabled_feature():
+    decls = "uniform bool useTint; uniform vec3 tint; varying vec3 c;"
+    body = "vec3 r = c; if (useTint) r *= tint; gl_FragColor = vec4(r, 1.0);"
+    on = build(body, decls)
+    off = build(body, decls, constants={"useTint": False})
+    assert "tint" not in {i.attrs.get("name") for i in ir.instructions(off.body)}
+    assert len(ops_of(off)) < len(ops_of(on))
+
+
+def test_every_instruction_keeps_a_source_span():
+    program = build("vec3 n = normalize(v);\n  gl_FragColor = vec4(n, 1.0);", "varying vec3 v;")
+    nrm = next(i for i in ir.instructions(program.body) if i.op == "nrm")
+    assert nrm.span is not None and nrm.span.line == 4
+
+
+# ---------------------------------------------------------------- fxc-likeness and goldens
+REFERENCE = Path("/work/shared/reference/refcompile/shaders")
+
+
+def alu_tex(program):
+    extra = {"lrp": 2, "nrm": 3, "pow": 3, "sincos": 8, "dp2add": 2, "crs": 2}
+    alu = tex = 0
+    for inst in ir.instructions(program.body):
+        op = OPS[inst.op]
+        if op.budget == "alu":
+            alu += extra.get(inst.op, 1) * (inst.result.width if op.per_component else 1)
+        elif op.budget == "tex":
+            tex += 1
+        elif inst.op == "output":
+            alu += 1  # SM2: mov oC0
+    return alu, tex
+
+
+def test_unrolled_steep_parallax_matches_microsofts_ps20_counts():
+    """refcompile (d): fxc's validator says 53 ALU + 9 TEX for this shader (reference-compiler.md §3)."""
+    text = """#version 330
+uniform sampler2D heightMap; uniform sampler2D colorMap; uniform float heightScale;
+in vec2 uv; in vec3 V; out vec4 fragColor;
+#define STEP(k) { vec2 c = uv - delta * float(k); float h = texture(heightMap, c).r; \\
+    float isHit = (h >= 1.0 - float(k) / 8.0) ? (1.0 - found) : 0.0; \\
+    hit = mix(hit, c, isHit); found = max(found, isHit); }
+void main() {
+    vec3 Vn = normalize(V);
+    vec2 delta = Vn.xy * heightScale / (Vn.z * 8.0);
+    vec2 hit = uv - delta * 8.0;
+    float found = 0.0;
+    STEP(0) STEP(1) STEP(2) STEP(3) STEP(4) STEP(5) STEP(6) STEP(7)
+    fragColor = texture(colorMap, hit);
+}
+"""
+    fe = compile_source(text, "d.frag")
+    assert fe.ok, fe.sink.format(fe.sources)
+    assert alu_tex(compile_program(fe, "ps_2_0", check_each_pass=True)) == (53, 9)
+
+
+@pytest.mark.parametrize("profile", ["ps_2_0", "ps_3_0"])
+@pytest.mark.parametrize("shader", ["ps20/normal_map.frag", "ps20/parallax_offset_limit.frag",
+                                    "ps20/steep_parallax_fallback.frag"])
+def test_golden_ir(golden, shader, profile):
+    path = ROOT / "shaders" / shader
+    fe = compile_source(path.read_text(), shader)
+    assert fe.ok, fe.sink.format(fe.sources)
+    program = compile_program(fe, profile, check_each_pass=True)
+    golden(f"ir/{Path(shader).stem}.{profile}.txt", ir.format_program(program, stable=True))

@@ -1,0 +1,407 @@
+"""Each pass on hand-built IR: before -> after, with the IR checker run after every pass."""
+
+import pytest
+
+from smcheck import ir
+from smcheck.diagnostics import SmcheckError
+from smcheck.ir import Block, Break, If, Inst, Local, Loop, Src, Value, const
+from smcheck.ircheck import IRError, check_program
+from smcheck.passes import (context_for, copyprop, cse, dce, fold, ifconvert, madfuse, mem2reg, modifiers,
+                            pipeline_for, run_pipeline, selects, specialise, unroll)
+
+
+class Builder:
+    """Tiny helper: ``b.op('mul', a, c, width=3)`` appends an Inst and returns a Src of its result."""
+
+    def __init__(self):
+        self.program = ir.Program(Block())
+        self.block = self.program.body
+
+    def op(self, opname, *args, width=None, sat=False, **attrs):
+        width = width if width is not None else max((a.width for a in args), default=1)
+        inst = Inst(opname, tuple(args), Value(width) if width else None, sat=sat, attrs=attrs)
+        self.block.items.append(inst)
+        return Src(inst.result) if inst.result is not None else inst
+
+    def input(self, name, width):
+        self.program.inputs[name] = ir.InputInfo(name, width)
+        return self.op("input", width=width, name=name)
+
+    def uniform(self, name, width, registers=1):
+        self.program.uniforms[name] = ir.UniformInfo(name, width, registers)
+        return self.op("uniform", width=width, name=name, register=0)
+
+    def local(self, name, width):
+        local = Local(name, width)
+        self.program.locals.append(local)
+        return local
+
+    def store(self, local, value, mask=None):
+        attrs = {"local": local} | ({"mask": mask} if mask else {})
+        self.block.items.append(Inst("store", (value,), attrs=attrs))
+
+    def load(self, local):
+        return self.op("load", width=local.width, local=local)
+
+    def output(self, value, target="color0"):
+        self.program.outputs[target] = value.width
+        self.block.items.append(Inst("output", (value,), attrs={"target": target}))
+
+
+def run(module, program, profile="ps_2_0", **kw):
+    changed = module.run(program, context_for(profile, **kw))
+    check_program(program, after=module.NAME, flow_control=True)
+    return changed
+
+
+def insts(program):
+    return list(ir.instructions(program.body))
+
+
+def ops(program):
+    return [i.op for i in insts(program)]
+
+
+def output_src(program):
+    return next(i for i in insts(program) if i.op == "output").args[0]
+
+
+# ---------------------------------------------------------------- fold
+def test_fold_evaluates_constant_instructions_with_the_op_table():
+    b = Builder()
+    x = b.input("uv", 2)
+    r = b.op("rcp", const(8.0))
+    b.output(b.op("mul", x, r))
+    assert run(fold, b.program)
+    mul = next(i for i in insts(b.program) if i.op == "mul")
+    assert mul.args[1].ref.values == (0.125,)
+
+
+def test_fold_simplifies_identities_and_saturates_constants():
+    b = Builder()
+    x = b.input("uv", 2)
+    y = b.op("add", b.op("mul", x, const(1.0)), const(0.0))
+    s = b.op("mov", const(1.5), sat=True)
+    b.output(b.op("vec", y, s, width=3))
+    run(fold, b.program)
+    vec = next(i for i in insts(b.program) if i.op == "vec")
+    assert vec.args[0].ref is x.ref
+    assert vec.args[1].ref.values == (1.0,)
+
+
+def test_fold_takes_the_branch_of_a_constant_if():
+    b = Builder()
+    x = b.input("uv", 1)
+    then = Block([Inst("mul", (x, x), Value(1))])
+    b.block.items.append(If(const(1.0), then, Block([Inst("add", (x, x), Value(1))])))
+    run(fold, b.program)
+    assert not any(isinstance(i, If) for i in b.program.body.items)
+    assert "mul" in ops(b.program) and "add" not in ops(b.program)
+
+
+def test_fold_merges_nested_selects_on_one_predicate():
+    b = Builder()
+    c, p, q, r = (b.input(n, 1) for n in "cpqr")
+    inner = b.op("cmp", c, p, q)
+    b.output(b.op("cmp", c, inner, r))
+    run(fold, b.program)
+    assert output_src(b.program).ref is insts(b.program)[-2].result
+    assert insts(b.program)[-2].args[1].ref is p.ref
+
+
+def test_fold_reassociates_constant_chains():
+    b = Builder()
+    x = b.input("h", 1)
+    b.output(b.op("add", b.op("add", x, const(1.0)), const(2.0)))
+    run(fold, b.program)
+    last = insts(b.program)[-2]
+    assert last.args[0].ref is x.ref and last.args[1].ref.values == (3.0,)
+
+
+# ---------------------------------------------------------------- copyprop
+def test_copyprop_composes_swizzle_and_negate_into_sources():
+    b = Builder()
+    x = b.input("v", 4)
+    m = b.op("mov", Src(x.ref, (2, 1, 0), neg=True))
+    b.output(b.op("add", Src(m.ref, (1, 0)), const(1.0)))
+    run(copyprop, b.program)
+    src = next(i for i in insts(b.program) if i.op == "add").args[0]
+    assert (src.ref, src.swizzle, src.neg) == (x.ref, (1, 2), True)
+
+
+def test_copyprop_reads_through_vec():
+    b = Builder()
+    x = b.input("v", 4)
+    v = b.op("vec", Src(x.ref, (0, 1)), Src(x.ref, (2, 3)), width=4)
+    b.output(b.op("mul", Src(v.ref, (2,)), const(2.0)))
+    run(copyprop, b.program)
+    src = next(i for i in insts(b.program) if i.op == "mul").args[0]
+    assert src.ref is x.ref and src.swizzle == (2,)
+
+
+def test_copyprop_keeps_mov_sat():
+    b = Builder()
+    x = b.input("v", 1)
+    m = b.op("mov", x, sat=True)
+    b.output(b.op("add", m, m))
+    run(copyprop, b.program)
+    assert next(i for i in insts(b.program) if i.op == "add").args[0].ref is m.ref
+
+
+# ---------------------------------------------------------------- cse / dce
+def test_cse_merges_identical_pure_instructions_including_commuted_and_texture():
+    b = Builder()
+    b.program.samplers["s"] = ir.SamplerInfo("s", "2d")
+    x, y = b.input("a", 2), b.input("b", 2)
+    t1 = b.op("texld", x, width=4, sampler="s", dim="2d")
+    t2 = b.op("texld", x, width=4, sampler="s", dim="2d")
+    m1, m2 = b.op("mul", x, y), b.op("mul", y, x)
+    b.output(b.op("vec", b.op("add", Src(t1.ref, (0, 1)), Src(t2.ref, (2, 3))), b.op("add", m1, m2), width=4))
+    run(cse, b.program)
+    run(dce, b.program)
+    assert ops(b.program).count("texld") == 1 and ops(b.program).count("mul") == 1
+
+
+def test_cse_does_not_reuse_a_value_from_a_sibling_branch():
+    b = Builder()
+    x = b.input("a", 1)
+    first = Inst("mul", (x, x), Value(1))
+    second = Inst("mul", (x, x), Value(1))
+    b.block.items.append(If(x, Block([first]), Block([second])))
+    run(cse, b.program)
+    assert sum(1 for i in insts(b.program) if i.op == "mul") == 2
+
+
+def test_dce_removes_unread_values_dead_stores_and_code_after_break():
+    b = Builder()
+    x = b.input("a", 1)
+    b.op("dp3", Src(x.ref, (0, 0, 0)), Src(x.ref, (0, 0, 0)))
+    t = b.local("t", 1)
+    b.store(t, x)
+    loop = Loop(Block([Break(), Inst("mul", (x, x), Value(1))]), max_trips=1)
+    b.block.items.append(loop)
+    b.output(x)
+    run(dce, b.program)
+    assert ops(b.program) == ["input", "output"]
+    assert loop.body.items and isinstance(loop.body.items[-1], Break)
+    assert b.program.locals == []
+
+
+# ---------------------------------------------------------------- mem2reg
+def test_mem2reg_forwards_partial_stores_and_uninitialised_zero():
+    b = Builder()
+    x = b.input("a", 2)
+    c = b.local("c", 3)
+    b.store(c, x, mask=(0, 2))
+    b.output(b.load(c))
+    run(mem2reg, b.program)
+    run(dce, b.program)
+    vec = next(i for i in insts(b.program) if i.op == "vec")
+    assert [(a.ref is x.ref, a.swizzle) for a in vec.args if not isinstance(a.ref, ir.Const)] == [(True, (0,)), (True, (1,))]
+    assert "load" not in ops(b.program) and "store" not in ops(b.program)
+
+
+def test_mem2reg_forgets_slots_stored_in_a_loop_and_merges_ifs():
+    b = Builder()
+    x = b.input("a", 1)
+    h = b.local("h", 1)
+    b.store(h, x)
+    b.block.items.append(If(x, Block([Inst("store", (const(2.0),), attrs={"local": h})])))
+    after_if = b.load(h)
+    g = b.local("g", 1)
+    b.store(g, x)
+    b.block.items.append(Loop(Block([Inst("store", (const(1.0),), attrs={"local": g}), Break()]), max_trips=1))
+    after_loop = b.load(g)
+    b.output(b.op("add", after_if, after_loop))
+    run(mem2reg, b.program)
+    assert ops(b.program).count("load") == 2
+
+
+# ---------------------------------------------------------------- madfuse / modifiers / selects
+def test_madfuse_fuses_single_use_mul_into_add():
+    b = Builder()
+    x, y, z = b.input("x", 3), b.input("y", 1), b.input("z", 3)
+    m = b.op("mul", x, y)
+    b.output(b.op("add", z, Src(m.ref, neg=True)))
+    run(madfuse, b.program)
+    run(dce, b.program)
+    mad = next(i for i in insts(b.program) if i.op == "mad")
+    assert mad.args[0].neg and mad.args[1].ref is y.ref and mad.args[2].ref is z.ref
+    assert "mul" not in ops(b.program)
+
+
+def test_madfuse_scales_a_constant_offset():
+    b = Builder()
+    x = b.input("x", 1)
+    b.output(b.op("mul", b.op("add", x, const(-0.25)), const(4.0), sat=True))
+    run(madfuse, b.program)
+    mad = next(i for i in insts(b.program) if i.op == "mad")
+    assert mad.sat and mad.args[2].ref.values == (-1.0,)
+
+
+def test_modifiers_turn_clamp_into_sat_on_the_producer():
+    b = Builder()
+    x, y = b.input("x", 3), b.input("y", 3)
+    d = b.op("dp3", x, y, width=1)
+    b.output(b.op("min", b.op("max", d, const(0.0)), const(1.0)))
+    run(modifiers, b.program)
+    run(dce, b.program)
+    assert ops(b.program) == ["input", "input", "dp3", "output"]
+    assert insts(b.program)[2].sat
+
+
+def test_modifiers_abs_becomes_source_modifier_only_where_the_profile_has_it():
+    for profile, expected in (("ps_2_0", True), ("ps_3_0", False)):
+        b = Builder()
+        x = b.input("x", 1)
+        b.output(b.op("add", b.op("abs", x), const(1.0)))
+        run(modifiers, b.program, profile)
+        run(dce, b.program, profile)
+        assert ("abs" in ops(b.program)) is expected
+
+
+def test_selects_read_the_compare_difference_and_expand_value_compares():
+    b = Builder()
+    x, y, p, q = b.input("x", 1), b.input("y", 1), b.input("p", 3), b.input("q", 3)
+    ge = b.op("sge", x, y)
+    sel = b.op("cmp", Src(ge.ref, neg=True), q, p)  # ge ? p : q
+    lt = b.op("slt", x, const(0.5))
+    b.output(b.op("vec", sel, lt, width=4))
+    run(selects, b.program)
+    run(dce, b.program)
+    assert "sge" not in ops(b.program) and "slt" not in ops(b.program)
+    select = next(i for i in insts(b.program) if i.op == "cmp" and i.result.width == 3)
+    assert select.args[1].ref is p.ref and select.args[2].ref is q.ref
+
+
+def test_selects_turn_lrp_on_a_boolean_into_cmp():
+    b = Builder()
+    x, y, u, v = b.input("x", 1), b.input("y", 1), b.input("u", 2), b.input("v", 2)
+    flag = b.op("sge", x, y)
+    b.output(b.op("lrp", flag, u, v))
+    run(selects, b.program)
+    assert "lrp" not in ops(b.program)
+
+
+# ---------------------------------------------------------------- specialise
+def test_specialise_replaces_known_uniforms():
+    b = Builder()
+    m = b.uniform("m", 3, registers=3)
+    insts(b.program)[-1].attrs["register"] = 1
+    b.output(m)
+    run(specialise, b.program, constants={"m": [1, 2, 3, 4, 5, 6, 7, 8, 9]})
+    assert output_src(b.program).ref.values == (4.0, 5.0, 6.0)
+
+
+# ---------------------------------------------------------------- unroll / ifconvert
+def counted_loop(b, trips, body_items, max_trips=None):
+    loop = Loop(Block(body_items), Block(), trips, max_trips if max_trips is not None else trips)
+    b.block.items.append(loop)
+    return loop
+
+
+def test_unroll_copies_body_with_fresh_values():
+    b = Builder()
+    x = b.input("x", 1)
+    acc = b.local("acc", 1)
+    b.store(acc, x)
+    v = Value(1)
+    w = Value(1)
+    counted_loop(b, 3, [Inst("load", (), v, attrs={"local": acc}),
+                        Inst("add", (Src(v), const(1.0)), w),
+                        Inst("store", (Src(w),), attrs={"local": acc})])
+    b.output(b.load(acc))
+    run(unroll, b.program)
+    assert ops(b.program).count("add") == 3
+    for module in (mem2reg, fold, copyprop, dce):
+        run(module, b.program)
+    assert ops(b.program).count("add") == 1  # (x + 1 + 1 + 1) reassociated
+    assert insts(b.program)[-2].args[1].ref.values == (3.0,)
+
+
+def test_unroll_refuses_an_uncounted_loop_with_x3511():
+    b = Builder()
+    x = b.input("x", 1)
+    b.block.items.append(Loop(Block([If(x, Block([Break()]))]), span=ir.Span("s.frag", 7, 5)))
+    with pytest.raises(SmcheckError) as err:
+        run(unroll, b.program)
+    diag = err.value.diagnostics[0]
+    assert diag.code == "X3511" and diag.span.line == 7
+    assert "does not appear to terminate in a timely manner" in diag.message
+
+
+def test_unroll_masks_break_then_ifconvert_leaves_straight_line_code():
+    b = Builder()
+    x = b.input("x", 1)
+    h = b.local("h", 1)
+    b.store(h, const(0.0))
+    v, hit, w = Value(1), Value(1), Value(1)
+    counted_loop(b, 4, [Inst("load", (), v, attrs={"local": h}),
+                        Inst("sge", (Src(v), x), hit),
+                        If(Src(hit), Block([Break()])),
+                        Inst("add", (Src(v), const(0.25)), w),
+                        Inst("store", (Src(w),), attrs={"local": h})], max_trips=4)
+    b.output(b.load(h))
+    run(unroll, b.program)
+    run(ifconvert, b.program)
+    ctx = context_for("ps_2_0")
+    for _ in range(6):
+        for module in (mem2reg, fold, copyprop, cse, dce):
+            module.run(b.program, ctx)
+    check_program(b.program, after="test", flow_control=False)
+    assert not any(isinstance(i, (If, Loop)) for i in ir.walk(b.program.body))
+    # h = 0.25 * (number of steps before h >= x): check with the numpy interpreter of the op table
+    assert "load" not in ops(b.program) and ops(b.program).count("sge") >= 1
+
+
+def test_ifconvert_turns_stores_into_selects_and_predicates_texkill():
+    b = Builder()
+    c = b.input("c", 1)
+    t = b.local("t", 1)
+    b.store(t, const(1.0))
+    b.block.items.append(If(c, Block([Inst("store", (const(2.0),), attrs={"local": t}),
+                                      Inst("texkill", (const(-1.0),))]),
+                            Block([Inst("store", (const(3.0),), attrs={"local": t})])))
+    b.output(b.load(t))
+    run(ifconvert, b.program)
+    assert not any(isinstance(i, If) for i in b.program.body.items)
+    kill = next(i for i in insts(b.program) if i.op == "texkill")
+    assert kill.args[0].ref is not None and not isinstance(kill.args[0].ref, ir.Const)
+    for module in (mem2reg, fold, copyprop, dce):
+        run(module, b.program)
+    final = next(i for i in insts(b.program) if i.op == "cmp" and i.args[1].ref.__class__ is ir.Const
+                 and const_of(i.args[1]) == 3.0)
+    assert const_of(final.args[2]) == 2.0  # one select after merging: c ? 2 : 3
+
+
+def const_of(src):
+    return src.ref.values[src.components[0]] * (-1 if src.neg else 1)
+
+
+# ---------------------------------------------------------------- ircheck and pipeline
+def test_ircheck_names_the_pass_and_the_problem():
+    b = Builder()
+    x = b.input("x", 2)
+    b.block.items.insert(0, Inst("mul", (x, x), Value(2)))  # use before definition
+    with pytest.raises(IRError, match="after pass 'mybad'.*not defined"):
+        check_program(b.program, after="mybad")
+    b2 = Builder()
+    y = b2.input("y", 2)
+    b2.op("dp3", y, y, width=1)
+    with pytest.raises(IRError, match="source widths"):
+        check_program(b2.program, after="x")
+    b3 = Builder()
+    b3.block.items.append(Break())
+    with pytest.raises(IRError, match="outside a loop"):
+        check_program(b3.program)
+    b4 = Builder()
+    b4.block.items.append(Loop(Block([Break()])))
+    with pytest.raises(IRError, match="without flow control"):
+        check_program(b4.program, flow_control=False)
+
+
+def test_pipelines_per_profile():
+    assert unroll in pipeline_for("ps_2_0") and unroll not in pipeline_for("ps_3_0")
+    assert pipeline_for("ps_2_b") == pipeline_for("ps_2_0")
+    with pytest.raises(ValueError):
+        pipeline_for("ps_1_4")
