@@ -1,0 +1,515 @@
+"""The cost model: count an IR program against a D3D9 pixel-shader profile.
+
+:func:`count` returns :class:`Counts`: instruction slots (arithmetic / texture / total, from the
+per-op costs in ``data/costs.toml``), temp registers (``regalloc``), float-constant registers,
+inputs, samplers, the dependent-read order of every texture read with the chain of reads behind
+it, flow-control nesting, the worst-case executed instruction count and a per-source-line
+attribution of the slots.  :func:`fits` compares counts with the profile's limits.
+
+What a compiler does that the IR does not show, and the counter therefore adds (docs/cost-model.md):
+
+* scalar ops (``per_component`` in costs.toml) are paid once per component they compute;
+* ``If`` / ``Loop`` / ``Break`` are charged as if/else/endif, loop/endloop, break or break_comp;
+  a compare that only feeds a branch folds into if_comp / break_comp where the profile allows;
+* a source the back end must ``mov`` (an output, store or ``vec`` of an input, uniform, literal
+  or local; a texldb / texldl bias moved into .w) costs one ``copy``;
+* without the ``_abs`` source modifier (ps_2_x) every distinct ``|x|`` costs one ``abs``.
+
+    >>> from smcheck import ir
+    >>> uv = ir.Value(2, "uv")
+    >>> texel = ir.Value(4)
+    >>> body = ir.Block([ir.Inst("input", (), uv, attrs={"name": "uv"}),
+    ...                  ir.Inst("texld", (ir.Src(uv),), texel, attrs={"sampler": "s", "dim": "2d"}),
+    ...                  ir.Inst("output", (ir.Src(texel),), attrs={"target": "color0"})])
+    >>> c = count(ir.Program(body), "ps_2_0")
+    >>> (c.arithmetic, c.texture, c.total, c.dependent_order)
+    (1, 1, 2, 0)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Iterable
+
+from . import ir
+from .diagnostics import SmcheckError, Span
+from .profiles import Cost, Profile, get_profile
+from .regalloc import TEXTURE_OPS, allocate
+
+TEXTURE_READS = TEXTURE_OPS | {"texkill"}  # the ops D3D's dependent-read rule applies to
+GRADIENT_OPS = frozenset({"dsx", "dsy", "texldd"})
+COMPARE_OPS = frozenset({"slt", "sge", "seq", "sne"})
+PACKED_LOD_OPS = frozenset({"texldb", "texldl"})  # bias / lod travels in coordinate .w
+COPY_FREE_PRODUCERS = frozenset({"input", "uniform", "load"})  # results a mov must copy
+LOOP_ORDER_PASSES = 256  # dependent-order fixpoint bound for loops that are not unrolled
+
+
+@dataclass(frozen=True)
+class DependentRead:
+    """One texture read (or texkill) and the chain of reads that makes it ``order``-th order."""
+
+    order: int
+    op: str
+    sampler: str | None
+    span: Span | None
+    chain: tuple[Span | None, ...]  # spans of the reads leading here, first read first, this one last
+
+
+@dataclass(frozen=True)
+class FeatureUse:
+    """A construct that needs a profile capability (gradients, texldl, flow control, loops)."""
+
+    feature: str
+    span: Span | None
+
+
+@dataclass
+class Counts:
+    profile: str
+    arithmetic: int = 0
+    texture: int = 0
+    temps: int = 0
+    float_constants: int = 0
+    inputs: int = 0
+    samplers: int = 0
+    dependent_order: int = 0
+    executed_max: int | None = 0
+    flow_nesting: int = 0
+    loop_nesting: int = 0
+    uniform_registers: int = 0
+    literal_registers: int = 0
+    dependent_reads: list[DependentRead] = field(default_factory=list)
+    features: list[FeatureUse] = field(default_factory=list)
+    line_slots: dict[tuple[str, int], int] = field(default_factory=dict)
+
+    @property
+    def total(self) -> int:
+        return self.arithmetic + self.texture
+
+    def costliest_lines(self, n: int = 5) -> list[tuple[str, int, int]]:
+        """``(file, line, slots)`` of the ``n`` lines that cost most; ties go to the earlier line."""
+        ranked = sorted(self.line_slots.items(), key=lambda kv: (-kv[1], kv[0]))
+        return [(f, line, slots) for (f, line), slots in ranked[:n] if slots > 0]
+
+    def worst_read(self) -> DependentRead | None:
+        return max(self.dependent_reads, key=lambda r: r.order, default=None)
+
+
+@dataclass(frozen=True)
+class Violation:
+    key: str  # a Counts / Limits name: 'arithmetic', 'temps', 'gradients', ...
+    used: int | None
+    limit: int | None
+    message: str
+    span: Span | None = None
+
+
+# ---------------------------------------------------------------- entry points
+def count(program: ir.Program, profile: Profile | str) -> Counts:
+    """Count ``program`` against ``profile`` (a :class:`Profile` or a profile name)."""
+    if isinstance(profile, str):
+        profile = get_profile(profile)
+    slots = _SlotCounter(program, profile)
+    static = slots.block(program.body, depth=0, loop_depth=0, top=True)
+    counts = Counts(profile.name, arithmetic=static.alu, texture=static.tex)
+    counts.line_slots = slots.line_slots
+    counts.features = slots.features
+    counts.flow_nesting, counts.loop_nesting = slots.max_depth, slots.max_loop_depth
+    counts.executed_max = slots.executed(program.body)
+    counts.temps = allocate(program, profile.limits.texture_write_full).registers
+    _count_registers(program, profile, counts, slots.used_ops)
+    counts.dependent_reads = dependent_reads(program, profile)
+    counts.dependent_order = max((r.order for r in counts.dependent_reads), default=0)
+    return counts
+
+
+def fits(counts: Counts, profile: Profile | str) -> list[Violation]:
+    """The limits of ``profile`` that ``counts`` exceeds (empty: the shader fits)."""
+    if isinstance(profile, str):
+        profile = get_profile(profile)
+    lim = profile.limits
+    out: list[Violation] = []
+    numeric = [
+        ("arithmetic", counts.arithmetic, lim.arithmetic_slots, "arithmetic instruction slots"),
+        ("texture", counts.texture, lim.texture_slots, "texture instruction slots"),
+        ("total", counts.total, lim.total_slots, "instruction slots in total"),
+        ("temps", counts.temps, lim.temps, "temp registers"),
+        ("float_constants", counts.float_constants, lim.float_constants, "float constant registers"),
+        ("inputs", counts.inputs, lim.inputs, "input registers"),
+        ("samplers", counts.samplers, lim.samplers, "samplers"),
+        ("executed_max", counts.executed_max, lim.executed_max, "executed instructions (worst case)"),
+    ]
+    for key, used, limit, what in numeric:
+        if limit is not None and used is not None and used > limit:
+            out.append(Violation(key, used, limit, f"too many {what}: {used} > {limit} ({profile.name})"))
+    out += _order_violations(counts, profile)
+    out += _feature_violations(counts, profile)
+    return out
+
+
+# ---------------------------------------------------------------- slots
+@dataclass
+class _Slots:
+    alu: int = 0
+    tex: int = 0
+
+    def add(self, cost: Cost, times: int = 1) -> None:
+        self.alu += cost.alu * times
+        self.tex += cost.tex * times
+
+    @property
+    def total(self) -> int:
+        return self.alu + self.tex
+
+
+class _SlotCounter:
+    """Walks the structured IR once for static slots; ``executed`` re-walks for the worst case."""
+
+    def __init__(self, program: ir.Program, profile: Profile):
+        self.profile = profile
+        self.producers = {i.result: i for i in ir.instructions(program.body) if i.result is not None}
+        self.branch_only = _branch_only_compares(program.body) if profile.rules.compare_folds_into_branch else set()
+        self.abs_paid: set[int] = set()
+        self.used_ops: set[str] = set()
+        self.line_slots: dict[tuple[str, int], int] = {}
+        self.features: list[FeatureUse] = []
+        self.max_depth = self.max_loop_depth = 0
+        self.inst_slots: dict[int, int] = {}  # id(Inst) -> slots, reused by ``executed``
+        self.item_overhead: dict[int, tuple[int, int]] = {}  # id(If/Loop) -> (static, per pass)
+
+    # -- static count
+    def block(self, block: ir.Block, depth: int, loop_depth: int, top: bool = False) -> _Slots:
+        slots = _Slots()
+        for item in block.items:
+            if isinstance(item, ir.Inst):
+                slots_inst = self.inst(item)
+            elif isinstance(item, ir.If):
+                slots_inst = self.if_(item, depth, loop_depth)
+            elif isinstance(item, ir.Loop):
+                slots_inst = self.loop(item, depth, loop_depth)
+            else:
+                slots_inst = self.jump(item, top)
+            slots.alu += slots_inst.alu
+            slots.tex += slots_inst.tex
+        return slots
+
+    def inst(self, inst: ir.Inst) -> _Slots:
+        self.used_ops.add(inst.op)
+        slots = _Slots()
+        if inst.result is not None and id(inst.result) in self.branch_only:
+            pass  # folded into the if_comp / break_comp that reads it
+        else:
+            slots.add(self.profile.cost(inst.op), self._multiplicity(inst))
+        slots.add(self.profile.cost("copy"), self._copies(inst))
+        slots.add(self.profile.cost("abs"), self._abs_instructions(inst.args))
+        if inst.op in GRADIENT_OPS:
+            self.features.append(FeatureUse("gradients", inst.span))
+        elif inst.op == "texldl":
+            self.features.append(FeatureUse("texldl", inst.span))
+        self._charge(inst.span, slots)
+        self.inst_slots[id(inst)] = slots.total
+        return slots
+
+    def if_(self, node: ir.If, depth: int, loop_depth: int) -> _Slots:
+        slots = _Slots()
+        slots.add(self.profile.cost("abs"), self._abs_instructions((node.cond,)))
+        if _is_conditional_break(node):
+            slots.add(self.profile.cost("break_comp"))
+            self.features.append(FeatureUse("flow_control", node.span))
+            self._charge(node.span, slots)
+            self.item_overhead[id(node)] = (slots.total, slots.total)
+            return slots
+        self.features.append(FeatureUse("flow_control", node.span))
+        self.max_depth = max(self.max_depth, depth + 1)
+        slots.add(self.profile.cost("if"))
+        slots.add(self.profile.cost("endif"))
+        if node.otherwise.items:
+            slots.add(self.profile.cost("else"))
+        self._charge(node.span, slots)
+        self.item_overhead[id(node)] = (slots.total, slots.total)
+        inner_then = self.block(node.then, depth + 1, loop_depth)
+        inner_else = self.block(node.otherwise, depth + 1, loop_depth)
+        return _Slots(slots.alu + inner_then.alu + inner_else.alu, slots.tex + inner_then.tex + inner_else.tex)
+
+    def loop(self, node: ir.Loop, depth: int, loop_depth: int) -> _Slots:
+        self.features.append(FeatureUse("loops", node.span))
+        self.max_depth = max(self.max_depth, depth + 1)
+        self.max_loop_depth = max(self.max_loop_depth, loop_depth + 1)
+        head, tail = self.profile.cost("loop"), self.profile.cost("endloop")
+        slots = _Slots()
+        slots.add(head)
+        slots.add(tail)
+        self._charge(node.span, slots)
+        self.item_overhead[id(node)] = (head.slots, tail.slots)
+        body = self.block(node.body, depth + 1, loop_depth + 1)
+        cont = self.block(node.continuing, depth + 1, loop_depth + 1)
+        return _Slots(slots.alu + body.alu + cont.alu, slots.tex + body.tex + cont.tex)
+
+    def jump(self, item: ir.Item, top: bool) -> _Slots:
+        slots = _Slots()
+        if isinstance(item, ir.Return) and top:
+            pass  # falling off the end of main costs nothing
+        else:
+            name = {ir.Break: "break", ir.Continue: "continue", ir.Return: "return"}[type(item)]
+            slots.add(self.profile.cost(name))
+            self.features.append(FeatureUse("flow_control", item.span))
+        self._charge(item.span, slots)
+        self.inst_slots[id(item)] = slots.total
+        return slots
+
+    # -- worst-case executed count (after ``block`` filled the per-item tables)
+    def executed(self, block: ir.Block) -> int | None:
+        total = 0
+        for item in block.items:
+            if isinstance(item, ir.If):
+                static, _ = self.item_overhead[id(item)]
+                arms = [self.executed(item.then), self.executed(item.otherwise)]
+                if None in arms:
+                    return None
+                total += static + max(arms)
+            elif isinstance(item, ir.Loop):
+                trips = _trip_bound(item, self.profile)
+                head, tail = self.item_overhead[id(item)]
+                body, cont = self.executed(item.body), self.executed(item.continuing)
+                if trips is None or body is None or cont is None:
+                    return None
+                total += head + trips * (body + cont + tail)
+            else:
+                total += self.inst_slots.get(id(item), 0)
+        return total
+
+    # -- helpers
+    def _multiplicity(self, inst: ir.Inst) -> int:
+        if inst.op not in self.profile.per_component:
+            return 1
+        return max([1, *(len(set(a.components)) for a in inst.args)])
+
+    def _copies(self, inst: ir.Inst) -> int:
+        """The movs the back end adds to bring sources where the instruction needs them."""
+        if inst.op in PACKED_LOD_OPS and len(inst.args) > 1:
+            return 1
+        if inst.op in ("output", "store") and self.profile.cost(inst.op).slots == 0 and inst.args:
+            return 0 if self._computed(inst.args[0]) else 1
+        if inst.op == "vec":
+            groups = {("const" if isinstance(a.ref, ir.Const) else id(a.ref)) for a in inst.args if not self._computed(a)}
+            return len(groups)
+        return 0
+
+    def _computed(self, src: ir.Src) -> bool:
+        """True if an instruction of its own wrote this value, so it can target any register."""
+        if isinstance(src.ref, ir.Const):
+            return False
+        producer = self.producers.get(src.ref)
+        return producer is not None and producer.op not in COPY_FREE_PRODUCERS
+
+    def _abs_instructions(self, srcs: Iterable[ir.Src]) -> int:
+        if self.profile.rules.abs_modifier:
+            return 0
+        fresh = {id(s.ref) for s in srcs if s.abs and isinstance(s.ref, ir.Value)} - self.abs_paid
+        self.abs_paid |= fresh
+        return len(fresh)
+
+    def _charge(self, span: Span | None, slots: _Slots) -> None:
+        if span is not None and slots.total:
+            key = (span.file, span.line)
+            self.line_slots[key] = self.line_slots.get(key, 0) + slots.total
+
+
+def _is_conditional_break(node: ir.If) -> bool:
+    return len(node.then.items) == 1 and isinstance(node.then.items[0], ir.Break) and not node.otherwise.items
+
+
+def _branch_only_compares(body: ir.Block) -> set[int]:
+    """ids of compare results whose only readers are If conditions."""
+    compares = {id(i.result) for i in ir.instructions(body) if i.op in COMPARE_OPS and i.result is not None}
+    read_elsewhere = {id(a.ref) for i in ir.instructions(body) for a in i.args}
+    as_condition = {id(item.cond.ref) for item in ir.walk(body) if isinstance(item, ir.If)}
+    return (compares & as_condition) - read_elsewhere
+
+
+def _trip_bound(loop: ir.Loop, profile: Profile) -> int | None:
+    if loop.trip_count is not None:
+        return loop.trip_count
+    if loop.max_trips is not None:
+        return loop.max_trips
+    return profile.limits.loop_iterations_max if profile.limits.loops else None
+
+
+# ---------------------------------------------------------------- registers
+def _count_registers(program: ir.Program, profile: Profile, counts: Counts, used_ops: set[str]) -> None:
+    insts = list(ir.instructions(program.body))
+    uniforms = {i.attrs.get("name") for i in insts if i.op == "uniform"}
+    counts.uniform_registers = sum(
+        program.uniforms[name].registers if name in program.uniforms else 1 for name in uniforms
+    )
+    literals = {v for src in _all_sources(program.body) if isinstance(src.ref, ir.Const) for v in _read_values(src)}
+    counts.literal_registers = math.ceil(len(literals) / 4)
+    extra = sum(profile.cost(op).constants for op in used_ops)
+    counts.float_constants = counts.uniform_registers + counts.literal_registers + extra
+    counts.inputs = _input_registers(insts, program, profile)
+    counts.samplers = len({i.attrs.get("sampler") for i in insts if i.op in TEXTURE_OPS})
+
+
+def _all_sources(body: ir.Block) -> Iterable[ir.Src]:
+    for item in ir.walk(body):
+        if isinstance(item, ir.Inst):
+            yield from item.args
+        elif isinstance(item, ir.If):
+            yield item.cond
+
+
+def _read_values(src: ir.Src) -> Iterable[float]:
+    values = src.ref.values
+    return (values[c] for c in src.components) if src.swizzle is not None else values
+
+
+def _input_registers(insts: list[ir.Inst], program: ir.Program, profile: Profile) -> int:
+    """Distinct varyings read; gl_FragCoord / gl_FrontFacing need their own varying before ps_3_0."""
+    names = {i.attrs.get("name") for i in insts if i.op == "input"}
+    total = 0
+    for name in names:
+        info = program.inputs.get(name)
+        if info is not None and info.builtin is not None and profile.limits.position_inputs:
+            continue  # vPos / vFace are registers of their own
+        total += 1
+    return total
+
+
+# ---------------------------------------------------------------- dependent reads
+_NO_READ = (-1, ())  # (order of the deepest read flowing in, chain of spans)
+
+
+def dependent_reads(program: ir.Program, profile: Profile) -> list[DependentRead]:
+    """The D3D order of every texture read, in program order.
+
+    A read is 0th order when its coordinate is a raw, unmodified interpolant (a ``t#``);
+    otherwise it is ``1 + max(0, order of the reads its sources depend on)``.  Dependences flow
+    through values and locals; a loop's body is re-run until the orders it produces settle.
+    """
+    walker = _OrderWalker(program, profile)
+    walker.block(program.body)
+    return [walker.reads[k] for k in sorted(walker.reads, key=walker.position.get)]
+
+
+class _OrderWalker:
+    def __init__(self, program: ir.Program, profile: Profile):
+        self.program = program
+        self.producers = {i.result: i for i in ir.instructions(program.body) if i.result is not None}
+        self.position = {id(i): n for n, i in enumerate(ir.instructions(program.body))}
+        self.value_dep: dict[int, tuple[int, tuple]] = {}
+        self.local_dep: dict[int, tuple[int, tuple]] = {}
+        self.reads: dict[int, DependentRead] = {}
+
+    def block(self, block: ir.Block) -> None:
+        for item in block.items:
+            if isinstance(item, ir.Inst):
+                self.inst(item)
+            elif isinstance(item, ir.If):
+                self.block(item.then)
+                self.block(item.otherwise)
+            elif isinstance(item, ir.Loop):
+                self.loop(item)
+
+    def loop(self, node: ir.Loop) -> None:
+        for _ in range(LOOP_ORDER_PASSES):
+            before = dict(self.local_dep)
+            self.block(node.body)
+            self.block(node.continuing)
+            if self.local_dep == before:
+                return
+
+    def inst(self, inst: ir.Inst) -> None:
+        dep = max((self.src_dep(a) for a in inst.args), key=lambda d: d[0], default=_NO_READ)
+        local = inst.attrs.get("local")
+        if inst.op == "store" and isinstance(local, ir.Local):
+            old = self.local_dep.get(id(local), _NO_READ)
+            self.local_dep[id(local)] = max(old, dep, key=lambda d: d[0])
+            return
+        if inst.op == "load" and isinstance(local, ir.Local):
+            dep = max(dep, self.local_dep.get(id(local), _NO_READ), key=lambda d: d[0])
+        if inst.op in TEXTURE_READS:
+            dep = self.read(inst, dep)
+        if inst.result is not None:
+            self.value_dep[id(inst.result)] = dep
+
+    def read(self, inst: ir.Inst, dep: tuple[int, tuple]) -> tuple[int, tuple]:
+        order = 0 if self.raw_interpolant(inst) else 1 + max(0, dep[0])
+        chain = (dep[1] if order > 0 else ()) + (inst.span,)
+        old = self.reads.get(id(inst))
+        if old is None or order > old.order:
+            self.reads[id(inst)] = DependentRead(order, inst.op, inst.attrs.get("sampler"), inst.span, chain)
+        return (order, chain)
+
+    def src_dep(self, src: ir.Src) -> tuple[int, tuple]:
+        if isinstance(src.ref, ir.Const):
+            return _NO_READ
+        return self.value_dep.get(id(src.ref), _NO_READ)
+
+    def raw_interpolant(self, inst: ir.Inst) -> bool:
+        """D3D's 0th order: the coordinate is a t# register as interpolated (no math, no swizzle)."""
+        if not inst.args or (inst.op in PACKED_LOD_OPS and len(inst.args) > 1):
+            return False
+        coord = inst.args[0]
+        producer = self.producers.get(coord.ref) if isinstance(coord.ref, ir.Value) else None
+        if producer is None or producer.op != "input" or coord.neg or coord.abs:
+            return False
+        info = self.program.inputs.get(producer.attrs.get("name"))
+        if info is not None and info.builtin is not None:
+            return False  # gl_FragCoord / gl_FrontFacing need math before they are coordinates
+        return coord.swizzle is None or tuple(coord.swizzle) == tuple(range(len(coord.swizzle)))
+
+
+# ---------------------------------------------------------------- violations
+def _order_violations(counts: Counts, profile: Profile) -> list[Violation]:
+    limit = profile.limits.dependent_read_order
+    if limit is None:
+        return []
+    worst = counts.worst_read()
+    if worst is None or worst.order <= limit:
+        return []
+    return [Violation(
+        "dependent_order", worst.order, limit,
+        f"texture read is {_ordinal(worst.order)}-order dependent; {profile.name} allows at most {_ordinal(limit)} order",
+        worst.span,
+    )]
+
+
+_FEATURE_TEXT = {
+    "gradients": ("gradients", "gradient instructions (dFdx/dFdy/textureGrad) are"),
+    "texldl": ("texldl", "explicit-LOD texture reads (texldl) are"),
+    "flow_control": ("dynamic_flow_control", "dynamic flow control (if/break that cannot be flattened) is"),
+    "loops": ("loops", "loops that cannot be unrolled are"),
+}
+
+
+def _feature_violations(counts: Counts, profile: Profile) -> list[Violation]:
+    out: list[Violation] = []
+    seen: set[str] = set()
+    for use in counts.features:
+        flag, text = _FEATURE_TEXT[use.feature]
+        if use.feature in seen or getattr(profile.limits, flag):
+            continue
+        seen.add(use.feature)
+        out.append(Violation(use.feature, None, None, f"{text} not available in {profile.name}", use.span))
+    lim = profile.limits
+    if (lim.dynamic_flow_control or lim.loops) and counts.flow_nesting > lim.flow_nesting:
+        out.append(Violation("flow_nesting", counts.flow_nesting, lim.flow_nesting,
+                             f"flow control nested {counts.flow_nesting} deep > {lim.flow_nesting} ({profile.name})"))
+    if lim.loops and counts.loop_nesting > lim.loop_nesting:
+        out.append(Violation("loop_nesting", counts.loop_nesting, lim.loop_nesting,
+                             f"loops nested {counts.loop_nesting} deep > {lim.loop_nesting} ({profile.name})"))
+    return out
+
+
+def _ordinal(n: int) -> str:
+    suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
+    return f"{n}{suffix}"
+
+
+def count_or_error(program: ir.Program, profile: Profile | str) -> Counts:
+    """:func:`count`, turning an op the profile has no cost for into a diagnostic."""
+    try:
+        return count(program, profile)
+    except KeyError as exc:
+        raise SmcheckError.at(None, f"the cost model has no cost for IR op {exc.args[0]!r}", code="E-internal") from None

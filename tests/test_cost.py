@@ -1,0 +1,395 @@
+"""Cost model and register allocation on hand-built IR.
+
+The programs mirror Microsoft's listings in /work/shared/reference/refcompile/outputs (the same
+shaders, written the way smcheck's lowering emits them), so the expected numbers are Microsoft's:
+(a) normal map ps_2_0 validator 10/2/12, ps_3_0 comment 11 (2, 9); (b) parallax 15/3/18;
+(c) steep parallax loop ps_3_0 comment 38 (3, 35); (g) five chained reads refused by ps_2_0.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from smcheck import ir
+from smcheck.cost import count, fits
+from smcheck.diagnostics import Span
+from smcheck.regalloc import allocate
+
+FILE = "shader.frag"
+
+
+class Builder:
+    """Builds IR the way the lowering does, one source line per instruction unless told."""
+
+    def __init__(self) -> None:
+        self.program = ir.Program(ir.Block(), file=FILE)
+        self.blocks = [self.program.body]
+        self.line = 1
+
+    def emit(self, op, *args, width=None, line=None, sat=False, **attrs):
+        srcs = tuple(a if isinstance(a, ir.Src) else (ir.const(a) if isinstance(a, (int, float)) else ir.Src(a)) for a in args)
+        result = ir.Value(width) if width else None
+        span = Span(FILE, line if line is not None else self.line, 1)
+        self.blocks[-1].items.append(ir.Inst(op, srcs, result, sat=sat, attrs=attrs, span=span))
+        self.line += 1
+        return result
+
+    def input(self, name, width, builtin=None):
+        self.program.inputs[name] = ir.InputInfo(name, width, builtin)
+        return self.emit("input", width=width, name=name)
+
+    def uniform(self, name, width, registers=1):
+        self.program.uniforms[name] = ir.UniformInfo(name, width, registers)
+        return self.emit("uniform", width=width, name=name, register=0)
+
+    def tex(self, sampler, *coords, op="texld", line=None):
+        self.program.samplers.setdefault(sampler, ir.SamplerInfo(sampler, "2d"))
+        return self.emit(op, *coords, width=4, sampler=sampler, dim="2d", line=line)
+
+    def output(self, value, target="color0"):
+        self.program.outputs[target] = 4
+        self.emit("output", value, target=target)
+
+    def local(self, name, width):
+        local = ir.Local(name, width)
+        self.program.locals.append(local)
+        return local
+
+    def loop(self, trip_count=None, max_trips=None):
+        node = ir.Loop(ir.Block(), trip_count=trip_count, max_trips=max_trips, span=Span(FILE, self.line, 1))
+        self.blocks[-1].items.append(node)
+        return _Nested(self, node.body)
+
+    def if_(self, cond):
+        node = ir.If(ir.Src(cond), ir.Block(), span=Span(FILE, self.line, 1))
+        self.blocks[-1].items.append(node)
+        return _Nested(self, node.then)
+
+    def break_if(self, cond):
+        with self.if_(cond):
+            self.blocks[-1].items.append(ir.Break(span=Span(FILE, self.line, 1)))
+
+
+class _Nested:
+    def __init__(self, builder, block):
+        self.builder, self.block = builder, block
+
+    def __enter__(self):
+        self.builder.blocks.append(self.block)
+
+    def __exit__(self, *exc):
+        self.builder.blocks.pop()
+
+
+def swz(value, comps):
+    return ir.Src(value, tuple("xyzw".index(c) for c in comps))
+
+
+def normal_map(fxc_order: bool = False) -> ir.Program:
+    """(a): N = normalize(tex(normalMap, uv).xyz*2-1); color = tex(colorMap, uv) * sat(dot(N, normalize(L)))."""
+    b = Builder()
+    uv, light = b.input("uv", 2), b.input("L", 3)
+    t0 = b.tex("normalMap", uv)
+    t1 = b.tex("colorMap", uv) if fxc_order else None
+    n = b.emit("nrm", b.emit("mad", swz(t0, "xyz"), 2.0, -1.0, width=3), width=3)
+    d = b.emit("dp3", n, b.emit("nrm", light, width=3), width=1, sat=True)
+    t1 = t1 or b.tex("colorMap", uv)
+    b.output(b.emit("mul", t1, d, width=4))
+    return b.program
+
+
+def parallax() -> ir.Program:
+    """(b): one height read, then two reads at the offset uv (1st-order dependent)."""
+    b = Builder()
+    uv, view, light = b.input("uv", 2), b.input("V", 3), b.input("L", 3)
+    scale_bias = b.uniform("scaleBias", 2)
+    vn = b.emit("nrm", view, width=3)
+    h = b.tex("heightMap", uv)
+    offset = b.emit("mad", swz(h, "x"), swz(scale_bias, "x"), swz(scale_bias, "y"), width=1)
+    uv2 = b.emit("mad", offset, swz(vn, "xy"), uv, width=2)
+    normal = b.tex("normalMap", uv2)
+    n = b.emit("nrm", b.emit("mad", swz(normal, "xyz"), 2.0, -1.0, width=3), width=3)
+    d = b.emit("dp3", n, b.emit("nrm", light, width=3), width=1, sat=True)
+    b.output(b.emit("mul", b.tex("colorMap", uv2), d, width=4))
+    return b.program
+
+
+def steep_loop() -> ir.Program:
+    """(c) after mem2reg: the prelude of Microsoft's listing, a 60-trip loop with a break, a final read."""
+    b = Builder()
+    uv, view = b.input("uv", 2), b.input("V", 3)
+    height_scale = b.uniform("heightScale", 1)
+    vn = b.emit("nrm", view, width=3)
+    dx, dy = b.emit("dsx", uv, width=2), b.emit("dsy", uv, width=2)
+    z = b.emit("mov", swz(vn, "z"), width=1, sat=True)
+    steps = b.emit("mad", z, -52.0, 60.0, width=1)
+    floor_steps = b.emit("add", steps, ir.Src(b.emit("frc", b.emit("mul", z, -52.0, width=1), width=1), neg=True), width=1)
+    step_h = b.emit("rcp", floor_steps, width=1)
+    scaled = b.emit("mul", swz(vn, "xy"), height_scale, width=2)
+    inv = b.emit("rcp", b.emit("mul", floor_steps, swz(vn, "z"), width=1), width=1)
+    first = b.tex("heightMap", uv, dx, dy, op="texldd")
+    cur, cur_h, h = b.local("cur", 2), b.local("curH", 1), b.local("h", 1)
+    b.emit("store", uv, local=cur)
+    b.emit("store", 1.0, local=cur_h)
+    b.emit("store", swz(first, "x"), local=h)
+    with b.loop(max_trips=60):
+        hv, ch = b.emit("load", width=1, local=h), b.emit("load", width=1, local=cur_h)
+        b.break_if(b.emit("sge", hv, ch, width=1))
+        b.emit("store", b.emit("add", ch, ir.Src(step_h, neg=True), width=1), local=cur_h)
+        c = b.emit("mad", scaled, ir.Src(inv, neg=True), b.emit("load", width=2, local=cur), width=2)
+        b.emit("store", c, local=cur)
+        b.emit("store", swz(b.tex("heightMap", c, dx, dy, op="texldd"), "x"), local=h)
+    b.output(b.tex("colorMap", b.emit("load", width=2, local=cur), dx, dy, op="texldd"))
+    return b.program
+
+
+def dependent_chain(reads: int) -> ir.Program:
+    """(g): each read's uv is the previous read's .xy."""
+    b = Builder()
+    coord = b.input("uv", 2)
+    for _ in range(reads):
+        coord = swz(b.tex("s0", coord), "xy")
+    b.output(coord.ref)
+    return b.program
+
+
+# ---------------------------------------------------------------- Microsoft's listings
+def test_normal_map_matches_the_ps_2_0_validator():
+    c = count(normal_map(), "ps_2_0")
+    assert (c.arithmetic, c.texture, c.total) == (10, 2, 12)
+    assert (c.inputs, c.samplers, c.float_constants, c.dependent_order) == (2, 2, 1, 0)
+    assert fits(c, "ps_2_0") == []
+
+
+def test_normal_map_ps_3_0_drops_the_output_mov():
+    c = count(normal_map(), "ps_3_0")
+    assert (c.arithmetic, c.texture, c.total) == (9, 2, 11)
+    assert c.executed_max == 11
+
+
+def test_normal_map_temps_match_fxc_when_scheduled_like_fxc():
+    # fxc's listing uses r0-r2; in source order the texel of colorMap is not live as long.
+    assert count(normal_map(fxc_order=True), "ps_2_0").temps == 3
+    assert count(normal_map(), "ps_2_0").temps == 2
+
+
+def test_parallax_counts_and_first_order_reads():
+    c = count(parallax(), "ps_2_0")
+    assert (c.arithmetic, c.texture, c.total) == (15, 3, 18)
+    assert c.dependent_order == 1
+    orders = [(r.sampler, r.order) for r in c.dependent_reads]
+    assert orders == [("heightMap", 0), ("normalMap", 1), ("colorMap", 1)]
+    chain_lines = [s.line for s in c.dependent_reads[1].chain]
+    assert chain_lines == [c.dependent_reads[0].span.line, c.dependent_reads[1].span.line]
+    assert c.float_constants == 2  # scaleBias + one def for 2.0 / -1.0
+
+
+def test_steep_loop_ps_3_0_within_ten_percent_of_the_comment_line():
+    c = count(steep_loop(), "ps_3_0")
+    assert c.texture == 3
+    assert abs(c.total - 38) <= 3.8
+    assert c.float_constants == 2  # heightScale + one def (-52, 60, 1), as c0 / c1 in the listing
+    assert fits(c, "ps_3_0") == []
+    assert (c.flow_nesting, c.loop_nesting) == (1, 1)
+
+
+def test_steep_loop_executed_count_multiplies_the_body_by_the_trip_bound():
+    c = count(steep_loop(), "ps_3_0")
+    body = 3 + 1 + 1 + 3  # break_comp, add, mad, texldd
+    loop_static = 3 + 2 + body  # loop + endloop around one copy of the body
+    assert c.executed_max == c.total - loop_static + 3 + 60 * (body + 2)
+
+
+def test_steep_loop_is_refused_by_ps_2_0_for_gradients_and_loops():
+    keys = {v.key for v in fits(count(steep_loop(), "ps_2_0"), "ps_2_0")}
+    assert {"gradients", "loops", "flow_control"} <= keys
+
+
+@pytest.mark.parametrize("reads, order, ps20_fits", [(4, 3, True), (5, 4, False)])
+def test_dependent_chain_orders(reads, order, ps20_fits):
+    c = count(dependent_chain(reads), "ps_2_0")
+    assert [r.order for r in c.dependent_reads] == list(range(reads))
+    assert (fits(c, "ps_2_0") == []) is ps20_fits
+    assert fits(count(dependent_chain(reads), "ps_3_0"), "ps_3_0") == []
+    assert fits(count(dependent_chain(reads), "ps_2_a"), "ps_2_a") == []
+    if not ps20_fits:
+        (violation,) = fits(c, "ps_2_0")
+        assert violation.key == "dependent_order" and violation.span == c.dependent_reads[-1].span
+        assert len(c.dependent_reads[-1].chain) == reads
+
+
+# ---------------------------------------------------------------- single rules
+def test_swizzled_or_computed_coordinates_are_first_order():
+    b = Builder()
+    v = b.input("v", 4)
+    u = b.uniform("u", 2)
+    b.tex("s", v)
+    b.tex("s", swz(v, "xy"))
+    b.tex("s", swz(v, "yx"))
+    b.tex("s", ir.Src(v, neg=True))
+    b.tex("s", u)
+    b.tex("s", v, 0.5, op="texldb")
+    orders = [r.order for r in count(b.program, "ps_2_0").dependent_reads]
+    assert orders == [0, 0, 1, 1, 1, 1]
+
+
+def test_scalar_ops_are_paid_per_component():
+    b = Builder()
+    v = b.input("v", 3)
+    b.output(b.emit("rcp", v, width=3))
+    assert count(b.program, "ps_3_0").arithmetic == 3
+    b2 = Builder()
+    x = b2.input("x", 1)
+    b2.output(b2.emit("sincos", x, width=2))
+    c20, c30 = count(b2.program, "ps_2_0"), count(b2.program, "ps_3_0")
+    assert (c20.arithmetic, c30.arithmetic) == (8 + 1, 8)
+    assert c20.float_constants - c30.float_constants == 2  # D3DSINCOSCONST1/2
+
+
+def test_lrp_and_texkill_follow_the_validator_in_ps_2_0_and_the_comment_in_ps_3_0():
+    b = Builder()
+    a, x, y = b.input("a", 1), b.input("x", 4), b.input("y", 4)
+    b.emit("texkill", x)
+    b.output(b.emit("lrp", a, x, y, width=4))
+    c20, c30 = count(b.program, "ps_2_0"), count(b.program, "ps_3_0")
+    assert (c20.arithmetic, c20.texture) == (2 + 1, 1)
+    assert (c30.arithmetic, c30.texture) == (1 + 1, 0)
+
+
+def test_abs_modifier_is_free_only_in_ps_3_0():
+    b = Builder()
+    x = b.input("x", 4)
+    y = b.emit("add", ir.Src(x, abs=True), 1.0, width=4)
+    b.output(b.emit("mul", y, ir.Src(x, abs=True), width=4))
+    assert count(b.program, "ps_2_0").arithmetic - count(b.program, "ps_3_0").arithmetic == 1 + 1  # abs + mov oC0
+
+
+def test_outputs_and_stores_of_uncomputed_values_need_a_mov_in_ps_3_0():
+    b = Builder()
+    b.output(b.input("color", 4))
+    assert count(b.program, "ps_3_0").arithmetic == 1
+    b2 = Builder()
+    b2.output(b2.emit("vec", b2.emit("mul", b2.input("c", 3), 2.0, width=3), 1.0, width=4))
+    assert count(b2.program, "ps_3_0").arithmetic == 2  # mul + mov of the literal .w
+
+
+def test_float_constants_pack_distinct_literals_four_per_register():
+    b = Builder()
+    x = b.input("x", 4)
+    m = b.uniform("m", 3, registers=3)
+    for lit in (1.0, 2.0, 3.0, 4.0, 5.0, 2.0):
+        x = b.emit("mul", x, lit, width=4)
+    b.output(b.emit("add", x, swz(m, "x"), width=4))
+    c = count(b.program, "ps_2_0")
+    assert (c.uniform_registers, c.literal_registers, c.float_constants) == (3, 2, 5)
+
+
+def test_frag_coord_needs_a_varying_before_ps_3_0():
+    b = Builder()
+    pos = b.input("gl_FragCoord", 4, builtin="frag_coord")
+    b.output(b.emit("mul", pos, b.input("uv", 4), width=4))
+    assert count(b.program, "ps_2_0").inputs == 2
+    assert count(b.program, "ps_3_0").inputs == 1
+
+
+def test_ps_2_0_slot_limits_are_reported():
+    b = Builder()
+    x = b.input("x", 4)
+    for _ in range(64):
+        x = b.emit("add", x, 1.0, width=4)
+    b.output(x)
+    c = count(b.program, "ps_2_0")
+    assert c.arithmetic == 65
+    violation = {v.key: v for v in fits(c, "ps_2_0")}["arithmetic"]
+    assert (violation.used, violation.limit) == (65, 64)
+    assert fits(c, "ps_2_b") == []  # one 512-slot pool
+
+
+def test_costliest_lines_rank_by_slots_then_line():
+    b = Builder()
+    v = b.input("v", 3)
+    n = b.emit("nrm", v, width=3, line=7)
+    s = b.emit("add", n, 1.0, width=3, line=3)
+    s = b.emit("mul", s, b.emit("pow", swz(v, "x"), 2.0, width=1, line=9), width=3, line=3)
+    b.output(s)
+    lines = count(b.program, "ps_3_0").costliest_lines()
+    assert [(line, slots) for _, line, slots in lines] == [(7, 3), (9, 3), (3, 2)]
+
+
+def test_if_else_costs_and_worst_case_path():
+    b = Builder()
+    x = b.input("x", 1)
+    node = ir.If(ir.Src(x), ir.Block(), ir.Block(), span=Span(FILE, 50, 1))
+    b.program.body.items.append(node)
+    b.blocks.append(node.then)
+    y = b.emit("mul", x, 3.0, width=1)
+    y = b.emit("mul", y, 3.0, width=1)
+    b.blocks[-1] = node.otherwise
+    b.emit("add", x, 1.0, width=1)
+    b.blocks.pop()
+    b.output(x)
+    c = count(b.program, "ps_3_0")
+    assert c.total == 3 + 1 + 1 + 2 + 1 + 1  # if, else, endif, then, else, output mov
+    assert c.executed_max == 5 + 2 + 1
+
+
+def test_unknown_trip_count_is_bounded_by_255_in_ps_3_0():
+    b = Builder()
+    acc = b.local("acc", 1)
+    b.emit("store", 0.0, local=acc)
+    with b.loop():
+        a = b.emit("load", width=1, local=acc)
+        b.break_if(b.emit("slt", a, 0.5, width=1))
+        b.emit("store", b.emit("add", a, 1.0, width=1), local=acc)
+    b.output(b.emit("load", width=1, local=acc))
+    c = count(b.program, "ps_3_0")
+    assert c.executed_max == 1 + 3 + 255 * (3 + 1 + 2) + 1
+    assert count(b.program, "ps_2_0").executed_max is None  # no loops in ps_2_0: no bound
+
+
+# ---------------------------------------------------------------- registers
+def test_a_value_read_in_a_loop_is_live_through_the_whole_loop():
+    def program(read_in_loop: bool) -> ir.Program:
+        b = Builder()
+        x = b.input("x", 4)
+        kept = b.emit("mul", x, 2.0, width=4)
+        acc = b.local("acc", 4)
+        b.emit("store", x, local=acc)
+        with b.loop(trip_count=4):
+            a = b.emit("load", width=4, local=acc)
+            t = b.emit("add", a, kept if read_in_loop else 1.0, width=4)
+            u = b.emit("mul", t, t, width=4)
+            b.emit("store", u, local=acc)
+        b.output(b.emit("add", b.emit("load", width=4, local=acc), kept, width=4))
+        return b.program
+
+    assert allocate(program(True)).registers == 3  # kept, acc, t/u
+    assert allocate(program(False)).registers == 3  # kept is live to the end anyway
+    assert count(program(True), "ps_3_0").temps == 3
+
+
+def test_components_pack_into_shared_registers():
+    b = Builder()
+    xs = [b.emit("mul", b.input(f"v{i}", 1), 2.0, width=1) for i in range(4)]
+    total = xs[0]
+    for x in xs[1:]:
+        total = b.emit("add", total, x, width=1)
+    b.output(total)
+    assert allocate(b.program).registers == 1
+
+
+def test_ps_2_0_texture_results_take_a_whole_register_at_the_fetch():
+    b = Builder()
+    uv = b.input("uv", 2)
+    keep = [b.emit("mul", uv, float(i + 2), width=2) for i in range(2)]  # one register, full
+    t = b.tex("s", uv)
+    b.output(b.emit("add", b.emit("add", keep[0], keep[1], width=2), swz(t, "x"), width=2))
+    assert allocate(b.program, texture_write_full=False).registers == 2
+    assert allocate(b.program, texture_write_full=True).registers == 2
+    b2 = Builder()
+    uv2 = b2.input("uv", 2)
+    k = b2.emit("mul", uv2, 2.0, width=2)
+    t2 = b2.tex("s", uv2)
+    b2.output(b2.emit("add", k, swz(t2, "xy"), width=2))
+    assert allocate(b2.program, texture_write_full=False).registers == 1
+    assert allocate(b2.program, texture_write_full=True).registers == 2
