@@ -80,6 +80,27 @@ def cmd_parse(args: argparse.Namespace) -> int:
     return status
 
 
+# ---------------------------------------------------------------- budget
+PROFILE_CHOICES = ("ps_2_0", "ps_2_a", "ps_2_b", "ps_3_0")
+
+
+def cmd_budget(args: argparse.Namespace) -> int:
+    from . import budget
+    from .diagnostics import format_diagnostic
+
+    files = expand_paths(args.paths or [str(shipped_shader_dir())])
+    if not files:
+        raise UsageError("no shader files found")
+    defines = parse_defines(args.define)
+    results = [budget.check_file(path, args.profile, defines) for path in files]
+    for result in results:
+        for diag in result.diagnostics:
+            print(format_diagnostic(diag, result.sources), file=sys.stderr)
+    render = budget.render_json if args.format == "json" else budget.render_text
+    print(render(results))
+    return EXIT_OK if all(r.fits for r in results) else EXIT_FAIL
+
+
 # ---------------------------------------------------------------- wiring
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="smcheck", description=__doc__.splitlines()[0])
@@ -92,6 +113,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--types", action="store_true", help="with --dump ast: show the checker's types")
     p.add_argument("-q", "--quiet", action="store_true", help="print nothing for shaders that are fine")
     p.set_defaults(func=cmd_parse)
+
+    p = sub.add_parser("budget", help="count slots, registers and dependent reads against a D3D9 profile")
+    p.add_argument("paths", nargs="*", metavar="PATH", help="shader files or folders (default: the shipped shaders)")
+    p.add_argument("--profile", choices=PROFILE_CHOICES, help="profile for every shader (default: comment, folder, ps_3_0)")
+    p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
+    p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
+    p.set_defaults(func=cmd_budget)
     return parser
 
 
