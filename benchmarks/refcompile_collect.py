@@ -51,7 +51,8 @@ TEMP_PATH = re.compile(r"(?:/tmp/tmp\.\w+/|Z:\\tmp\\tmp\.\w+\\)")
 def shader_sources() -> list[tuple[str, Path]]:
     """(golden name, path): shipped shaders first, then the valid corpus."""
     shipped = [(f"{p.parent.name}.{p.stem}", p) for p in sorted((ROOT / "shaders").glob("ps*/*.frag"))]
-    corpus = [(f"corpus.{p.stem}", p) for p in sorted((ROOT / "tests/corpus/valid").glob("*.frag"))]
+    corpus = [(f"corpus.{p.stem}", p) for p in sorted((ROOT / "tests/corpus").glob("[vu]*/*.frag"))
+              if p.parent.name in ("valid", "unsupported")]
     return shipped + corpus
 
 

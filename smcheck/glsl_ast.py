@@ -29,6 +29,16 @@ def _annotation():
     return field(default=None, compare=False, repr=False)
 
 
+def _token_span():
+    """The span of one token inside a node (an operator, a member name, an array's ``[``).
+
+    Like ``ty``/``ref`` it takes no part in equality and is skipped by :func:`dump`, so it can be
+    added after the existing fields without changing positional construction or golden dumps.
+    Diagnostics use it to point at the token glslang would name instead of the expression start.
+    """
+    return field(default=None, compare=False, repr=False)
+
+
 @dataclass(frozen=True)
 class Node:
     span: Span
@@ -48,6 +58,7 @@ class TypeSpec(Node):
     array_size: "Expr | None" = None
     unsized_array: bool = False  # float[](...) constructor form
     struct: "StructDecl | None" = None
+    array_span: Span | None = _token_span()  # the ``[...]`` after the type name
 
 
 @dataclass(frozen=True)
@@ -128,6 +139,7 @@ class Binary(Expr):
     left: Expr
     right: Expr
     ty: Type | None = _annotation()
+    op_span: Span | None = _token_span()
 
 
 @dataclass(frozen=True)
@@ -138,6 +150,7 @@ class Assign(Expr):
     target: Expr
     value: Expr
     ty: Type | None = _annotation()
+    op_span: Span | None = _token_span()
 
 
 @dataclass(frozen=True)
@@ -180,6 +193,7 @@ class Field(Expr):
     name: str
     ty: Type | None = _annotation()
     swizzle: tuple[int, ...] | None = _annotation()
+    name_span: Span | None = _token_span()  # the member name after the dot
 
 
 @dataclass(frozen=True)
@@ -197,6 +211,7 @@ class Declarator(Node):
     unsized_array: bool = False
     init: Expr | None = None
     ref: "Symbol | None" = _annotation()
+    array_span: Span | None = _token_span()  # the ``[...]`` after the name
 
 
 @dataclass(frozen=True)
@@ -241,6 +256,7 @@ class Param(Node):
     precision: str | None = None
     array_size: Expr | None = None
     ref: "Symbol | None" = _annotation()
+    array_span: Span | None = _token_span()  # the ``[...]`` after the name
 
 
 @dataclass(frozen=True)

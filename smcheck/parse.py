@@ -421,6 +421,11 @@ def _op_text(self, meta, children):
     return str(children[0])
 
 
+def _op_token(self, meta, children):
+    # The Token itself (a str subclass) so ``binary`` / ``assign`` can record where it stood.
+    return children[0]
+
+
 @v_args(meta=True)
 class _AstBuilder(Transformer):
     """Bottom-up lark tree -> glsl_ast conversion.  Diagnostics are collected in ``diagnostics``.
@@ -503,6 +508,7 @@ class _AstBuilder(Transformer):
             const=const,
             precision=precision,
             array_size=array.size if array is not None else None,
+            array_span=array.span if array is not None else None,
         )
 
     # -- declarations
@@ -526,6 +532,7 @@ class _AstBuilder(Transformer):
             str(name),
             array_size=array.size if array is not None else None,
             unsized_array=array is not None and array.size is None,
+            array_span=array.span if array is not None else None,
             init=init,
         )
 
@@ -561,6 +568,7 @@ class _AstBuilder(Transformer):
             str(name),
             array_size=array.size if array is not None else None,
             unsized_array=array is not None and array.size is None,
+            array_span=array.span if array is not None else None,
         )
 
     # -- types and qualifiers
@@ -608,7 +616,7 @@ class _AstBuilder(Transformer):
             return spec
         if not self._version_allows(120, 300):
             self._error(array.span, f"array types written on the type ('{spec.name}[...]') require GLSL 1.20 or GLSL ES 3.00 (this is {self._language()})", "E-version")
-        return replace(spec, array_size=array.size, unsized_array=array.size is None)
+        return replace(spec, array_size=array.size, unsized_array=array.size is None, array_span=array.span)
 
     def array_spec(self, meta, children):
         return _ArraySpec(children[0], self._span(meta))
@@ -721,14 +729,14 @@ class _AstBuilder(Transformer):
 
     def assign(self, meta, children):
         target, op, value = children
-        return A.Assign(self._span(meta), op, target, value)
+        return A.Assign(self._span(meta), str(op), target, value, op_span=self._tspan(op))
 
     def ternary(self, meta, children):
         return A.Ternary(self._span(meta), *children)
 
     def binary(self, meta, children):
         left, op, right = children
-        return A.Binary(self._span(meta), str(op), left, right)
+        return A.Binary(self._span(meta), str(op), left, right, op_span=self._tspan(op))
 
     def prefix(self, meta, children):
         op, operand = children
@@ -736,7 +744,7 @@ class _AstBuilder(Transformer):
 
     def unary(self, meta, children):
         op, operand = children
-        return A.Unary(self._span(meta), op, operand)
+        return A.Unary(self._span(meta), str(op), operand)
 
     def postfix(self, meta, children):
         operand, op = children
@@ -747,7 +755,7 @@ class _AstBuilder(Transformer):
 
     def field(self, meta, children):
         base, name = children
-        return A.Field(self._span(meta), base, str(name))
+        return A.Field(self._span(meta), base, str(name), name_span=self._tspan(name))
 
     def call(self, meta, children):
         callee, *args = children
@@ -781,7 +789,7 @@ class _AstBuilder(Transformer):
     def false_literal(self, meta, children):
         return A.BoolLit(self._span(meta), False)
 
-    assign_op = equality_op = relational_op = shift_op = additive_op = multiplicative_op = unary_op = _op_text
+    assign_op = equality_op = relational_op = shift_op = additive_op = multiplicative_op = unary_op = _op_token
 
     def _int_value(self, tok: Token) -> int:
         text = str(tok)

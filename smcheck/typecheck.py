@@ -285,7 +285,7 @@ class _Checker:
         if spec.array_size is not None or spec.unsized_array:
             self._require_desktop(120, spec.span, "array types written on the type ('float[3] x')")
         if spec.array_size is not None:
-            size, typed_size = self.array_size(spec.array_size)
+            size, typed_size = self.array_size(spec.array_size, spec.array_span)
             spec = replace(spec, array_size=typed_size)
             if size is not None and not is_error(ty):
                 ty = replace(ty, array=size)
@@ -337,16 +337,18 @@ class _Checker:
             self.declare(decl.name, ty, decl.span)
         return ty, replace(decl, fields=tuple(typed_fields))
 
-    def array_size(self, expr: A.Expr) -> tuple[int | None, A.Expr]:
+    def array_size(self, expr: A.Expr, bracket: Span | None) -> tuple[int | None, A.Expr]:
+        """The folded size inside ``[...]``; problems are reported at the ``[`` (``bracket``)."""
         typed = self.expr(expr)
         if is_error(typed.ty):
             return None, typed
+        where = bracket or typed.span
         value = fold(typed) if typed.ty == INT else None
         if not isinstance(value, int) or isinstance(value, bool):
-            self.error(typed.span, "array size must be a constant integer expression", "E-const")
+            self.error(where, "array size must be a constant integer expression", "E-const")
             return None, typed
         if value <= 0:
-            self.error(typed.span, f"array size must be greater than zero (got {value})", "E-const")
+            self.error(where, f"array size must be greater than zero (got {value})", "E-const")
             return None, typed
         return value, typed
 
@@ -356,7 +358,7 @@ class _Checker:
         if base.is_array:
             self.error(d.span, f"'{d.name}': arrays of arrays are not allowed")
             return ERROR
-        size, _ = self.array_size(d.array_size)
+        size, _ = self.array_size(d.array_size, d.array_span)
         return ERROR if size is None else replace(base, array=size)
 
     def _typed_opt(self, expr: A.Expr | None) -> A.Expr | None:
@@ -583,7 +585,7 @@ class _Checker:
         if p.precision is not None and p.type.precision is None:  # else resolve_type reports it
             self._check_precision_allowed(p.span)
         if p.array_size is not None and not is_error(ty):
-            size, _ = self.array_size(p.array_size)
+            size, _ = self.array_size(p.array_size, p.array_span)
             ty = ERROR if size is None else replace(ty, array=size)
         if ty.kind == "void":
             self.error(p.span, "function parameters cannot have type 'void'")
@@ -802,11 +804,12 @@ class _Checker:
         left, right = self.expr(e.left), self.expr(e.right)
         if is_error(left.ty) or is_error(right.ty):
             return replace(e, left=left, right=right, ty=ERROR)
-        if e.op in _INTEGER_OPS and not self._require_desktop(130, e.span, f"operator '{e.op}'"):
+        at_op = e.op_span or e.span
+        if e.op in _INTEGER_OPS and not self._require_desktop(130, at_op, f"operator '{e.op}'"):
             return replace(e, left=left, right=right, ty=ERROR)
         ty = self.binary_type(e.op, left.ty, right.ty)
         if ty is None:
-            self.error(e.span, self._operand_message(e.op, left.ty, right.ty))
+            self.error(at_op, self._operand_message(e.op, left.ty, right.ty))
             ty = ERROR
         return replace(e, left=left, right=right, ty=ty)
 
@@ -851,18 +854,19 @@ class _Checker:
         if is_error(target.ty) or is_error(value.ty):
             return replace(e, target=target, value=value, ty=ERROR)
         self.require_lvalue(target, "assignment")
+        at_op = e.op_span or e.span
         if e.op == "=":
             if not self.convertible(value.ty, target.ty):
-                self.error(e.span, f"cannot convert from '{value.ty}' to '{target.ty}' in assignment")
+                self.error(at_op, f"cannot convert from '{value.ty}' to '{target.ty}' in assignment")
         else:
             op = e.op[:-1]
-            if op in _INTEGER_OPS and not self._require_desktop(130, e.span, f"operator '{e.op}'"):
+            if op in _INTEGER_OPS and not self._require_desktop(130, at_op, f"operator '{e.op}'"):
                 return replace(e, target=target, value=value, ty=ERROR)
             result = self.binary_type(op, target.ty, value.ty)
             if result != target.ty:
-                self.error(e.span, self._operand_message(e.op, target.ty, value.ty))
+                self.error(at_op, self._operand_message(e.op, target.ty, value.ty))
         if target.ty.is_array:
-            self._require_desktop(120, e.span, "assigning whole arrays")
+            self._require_desktop(120, at_op, "assigning whole arrays")
         return replace(e, target=target, value=value, ty=target.ty)
 
     def _expr_Ternary(self, e: A.Ternary) -> A.Expr:
@@ -888,17 +892,17 @@ class _Checker:
         if t.kind == "struct" and not t.is_array:
             field_type = t.struct.field(e.name)
             if field_type is None:
-                self.error(_member_span(e), f"'{e.name}': no such field in struct '{t.struct.name}'", "E-field")
+                self.error(e.name_span or e.span, f"'{e.name}': no such field in struct '{t.struct.name}'", "E-field")
                 return replace(e, base=base, ty=ERROR)
             return replace(e, base=base, ty=field_type)
         if t.is_vector:
             indices, problem = parse_swizzle(e.name, t.rows)
             if problem is not None:
-                self.error(_member_span(e), problem, "E-swizzle")
+                self.error(e.name_span or e.span, problem, "E-swizzle")
                 return replace(e, base=base, ty=ERROR)
             ty = Type(t.kind) if len(indices) == 1 else Type(t.kind, len(indices))
             return replace(e, base=base, ty=ty, swizzle=indices)
-        self.error(_member_span(e), f"'.{e.name}': cannot select a field or swizzle of '{t}'", "E-field")
+        self.error(e.name_span or e.span, f"'.{e.name}': cannot select a field or swizzle of '{t}'", "E-field")
         return replace(e, base=base, ty=ERROR)
 
     def _expr_Index(self, e: A.Index) -> A.Expr:
@@ -1083,7 +1087,7 @@ class _Checker:
             return ERROR
         size = len(args)
         if spec.array_size is not None:
-            declared, _ = self.array_size(spec.array_size)
+            declared, _ = self.array_size(spec.array_size, spec.array_span)
             if declared is None:
                 return ERROR
             if declared != size:
@@ -1102,7 +1106,8 @@ class _Checker:
         problem = self.lvalue_problem(target)
         if problem is not None:
             message = problem if what == "assignment" else f"{what}: {problem}"
-            span = _member_span(target) if "swizzle" in problem and isinstance(target, A.Field) else target.span
+            on_member = "swizzle" in problem and isinstance(target, A.Field)
+            span = (target.name_span or target.span) if on_member else target.span
             self.error(span, message, "E-lvalue")
 
     def lvalue_problem(self, e: A.Expr) -> str | None:
@@ -1136,14 +1141,6 @@ class _Checker:
 
 
 # ---------------------------------------------------------------- swizzles
-def _member_span(e: A.Field) -> Span:
-    """The span of the name after the dot (the AST keeps only the whole ``base.name`` span)."""
-    s = e.span
-    if s.end_line is None or s.end_column is None or s.end_column - len(e.name) < 1:
-        return s
-    return Span(s.file, s.end_line, s.end_column - len(e.name), s.end_line, s.end_column)
-
-
 def parse_swizzle(name: str, size: int) -> tuple[tuple[int, ...], str | None]:
     """Component indices of ``.name`` on a vector of ``size``, or a message saying what is wrong.
 

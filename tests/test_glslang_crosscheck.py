@@ -74,7 +74,8 @@ def test_glslang_rejects(shader: Path):
 
 @pytest.mark.parametrize("shader", INVALID, ids=rel)
 def test_invalid_annotation_points_at_a_token(shader: Path):
-    """Exactly one `// E: LINE:COL message` line, and LINE:COL is the start of a token."""
+    """Exactly one `// E: LINE:COL message` line; LINE:COL is the start of a token, or, for a
+    missing token ("expected ';'"), the place right after the previous one, as clang reports it."""
     text = shader.read_text()
     annotations = EXPECTED_ERROR.findall(text)
     assert len(annotations) == 1, f"{rel(shader)}: want one '// E: LINE:COL message' line"
@@ -82,6 +83,8 @@ def test_invalid_annotation_points_at_a_token(shader: Path):
     lines = text.splitlines()
     assert 1 <= line <= len(lines), f"{rel(shader)}: line {line} out of range"
     source_line = lines[line - 1]
+    if message.strip().startswith("expected") and col == len(source_line.rstrip()) + 1:
+        return  # the caret stands where the missing token goes
     assert 1 <= col <= len(source_line), f"{rel(shader)}: column {col} out of range"
     assert not source_line[col - 1].isspace(), f"{rel(shader)}:{line}:{col} is whitespace"
     before = source_line[col - 2] if col > 1 else " "

@@ -1,5 +1,5 @@
 // a statement without its ';'.
-// E: 11:5 expected ';'
+// E: 10:47 expected ';'
 #version 110
 
 uniform sampler2D colorMap;
