@@ -1,4 +1,4 @@
-"""CPU rasteriser of the scene's quad: the per-pixel shader inputs, exactly as the GPU sees them.
+r"""CPU rasteriser of the scene's quad: the per-pixel shader inputs, exactly as the GPU sees them.
 
 Geometry and conventions (docs/scenes.md has the full statement):
 
@@ -25,8 +25,12 @@ Geometry and conventions (docs/scenes.md has the full statement):
 (x0, y1), (x1, y1)) for every quad that has a covered pixel, with the image (row, col) of each lane,
 row 0 = top of the image.
 
-    >>> lanes = rasterize(scene)                                  # doctest: +SKIP
+    >>> from smcheck.scene import parse_scene
+    >>> scene = parse_scene('shader = "ps20/normal_map.frag"\nresolution = [8, 8]', "s.toml")
+    >>> lanes = rasterize(scene)
     >>> image = lanes.to_image(lanes.attributes["texcoord"])      # (H, W, 2), NaN off the quad
+    >>> image.shape
+    (8, 8, 2)
 """
 
 from __future__ import annotations
