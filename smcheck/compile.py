@@ -5,10 +5,14 @@
     >>> program = compile_program(fe, "ps_2_0", constants={"k": 0.25})
     >>> print(ir.format_program(program))
     output target=color0, (0.25, 0.25, 0.25, 0.25)
+
+:func:`format_ir` is what ``smcheck ir FILE --profile P`` prints: the IR after the profile's
+passes, with Values and Locals numbered by first appearance (``format_program(stable=True)``).
 """
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Mapping
 
 from . import ir
@@ -43,3 +47,34 @@ def compile_program(
     check_program(program, after="lower")
     ctx = passes.context_for(profile, constants)
     return passes.run_pipeline(program, ctx, check=check_each_pass)
+
+
+def format_ir(
+    path_or_frontend_result,
+    profile: str,
+    defines: Mapping[str, str] | None = None,
+    *,
+    constants: dict | None = None,
+) -> str:
+    """The IR of a shader after ``profile``'s pass pipeline, as text (one line per item).
+
+    ``path_or_frontend_result`` is a shader file path (preprocessed with ``defines``) or an
+    already built :class:`~smcheck.frontend.FrontendResult`.  Front-end and lowering errors raise
+    :class:`SmcheckError` with located diagnostics.
+
+        >>> from smcheck.frontend import compile_source
+        >>> fe = compile_source("varying vec2 uv; void main() { gl_FragColor = vec4(uv, uv * 2.0); }", "b.frag")
+        >>> print(format_ir(fe, "ps_3_0"), end="")
+        %1:2 = input name=uv
+        %2:2 = mul %1, 2.0
+        %3:4 = vec %1, %2
+        output target=color0, %3
+    """
+    if isinstance(path_or_frontend_result, (str, Path)):
+        from .frontend import load_shader
+
+        frontend = load_shader(path_or_frontend_result, defines)
+    else:
+        frontend = path_or_frontend_result
+    program = compile_program(frontend, profile, constants=constants, defines=defines)
+    return ir.format_program(program, stable=True) + "\n"

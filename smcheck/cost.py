@@ -35,6 +35,7 @@ from typing import Iterable
 from . import ir
 from .diagnostics import SmcheckError, Span
 from .profiles import Cost, Profile, get_profile
+from .ops import OPS
 from .regalloc import TEXTURE_OPS, allocate
 
 TEXTURE_READS = TEXTURE_OPS | {"texkill"}  # the ops D3D's dependent-read rule applies to
@@ -42,6 +43,7 @@ GRADIENT_OPS = frozenset({"dsx", "dsy", "texldd"})
 COMPARE_OPS = frozenset({"slt", "sge", "seq", "sne"})
 PACKED_LOD_OPS = frozenset({"texldb", "texldl"})  # bias / lod travels in coordinate .w
 COPY_FREE_PRODUCERS = frozenset({"input", "uniform", "load"})  # results a mov must copy
+PLUMBING_OPS = frozenset({"input", "uniform", "load", "store", "output", "vec"})
 LOOP_ORDER_PASSES = 256  # dependent-order fixpoint bound for loops that are not unrolled
 
 
@@ -170,7 +172,10 @@ class _SlotCounter:
         self.profile = profile
         self.producers = {i.result: i for i in ir.instructions(program.body) if i.result is not None}
         self.branch_only = _branch_only_compares(program.body) if profile.rules.compare_folds_into_branch else set()
+        self.hardware_counted = hardware_counter_items(program.body) if profile.limits.loops else set()
         self.abs_paid: set[int] = set()
+        self.indexes_paid: set[int] = set()
+        self.program_uniforms = program.uniforms
         self.used_ops: set[str] = set()
         self.line_slots: dict[tuple[str, int], int] = {}
         self.features: list[FeatureUse] = []
@@ -182,6 +187,10 @@ class _SlotCounter:
     def block(self, block: ir.Block, depth: int, loop_depth: int, top: bool = False) -> _Slots:
         slots = _Slots()
         for item in block.items:
+            if id(item) in self.hardware_counted:
+                self.inst_slots[id(item)] = 0  # done by rep / loop aL, not by instructions
+                self.item_overhead[id(item)] = (0, 0)
+                continue
             if isinstance(item, ir.Inst):
                 slots_inst = self.inst(item)
             elif isinstance(item, ir.If):
@@ -201,8 +210,9 @@ class _SlotCounter:
             pass  # folded into the if_comp / break_comp that reads it
         else:
             slots.add(self.profile.cost(inst.op), self._multiplicity(inst))
-        slots.add(self.profile.cost("copy"), self._copies(inst))
+        slots.add(self.profile.cost("copy"), self._copies(inst) + self._constant_port_copies(inst))
         slots.add(self.profile.cost("abs"), self._abs_instructions(inst.args))
+        slots.add(self.profile.cost("cmp"), self._dynamic_index_selects(inst))
         if inst.op in GRADIENT_OPS:
             self.features.append(FeatureUse("gradients", inst.span))
         elif inst.op == "texldl":
@@ -296,6 +306,49 @@ class _SlotCounter:
             return len(groups)
         return 0
 
+    def _dynamic_index_selects(self, inst: ir.Inst) -> int:
+        """Slots of an array element read at an index known only at run time (a loop counter).
+
+        Neither temps nor (through the GLSL-to-HLSL path) these arrays are addressed relatively:
+        fxc compares the index with every position and selects (``v120_uniform_loop``,
+        ``v330_pom_soft_shadow``): one ``add`` per 4 positions and a ``mov`` per distinct index,
+        then one ``cmp`` per element.
+        """
+        if inst.op == "load" and len(inst.args) == 1 and isinstance(inst.attrs.get("local"), ir.Local):
+            length = inst.attrs["local"].array or 1
+        elif inst.op == "uniform" and inst.args:
+            info = self.program_uniforms.get(inst.attrs.get("name"))
+            length = (info.array or info.registers) if info is not None else 1
+        else:
+            return 0
+        index = inst.args[0]
+        if isinstance(index.ref, ir.Const) or length <= 1:
+            return 0
+        selects = length
+        if id(index.ref) not in self.indexes_paid:
+            self.indexes_paid.add(id(index.ref))
+            selects += math.ceil(length / 4) + 1
+        return selects
+
+    def _constant_port_copies(self, inst: ir.Inst) -> int:
+        """One ``mov`` when an arithmetic instruction reads two or more different c# registers.
+
+        fxc moves one of them into a temp first (``mov r1.xyz, c2`` before ``mad r1.xyz, r1,
+        r0.w, c1.x`` in every such listing of tests/golden/refcompile, ps_2_0 and ps_3_0 alike).
+        The literals of one instruction share a ``def`` register, so they count as one.
+        """
+        if inst.op in PLUMBING_OPS or OPS[inst.op].budget != "alu":
+            return 0
+        registers = set()
+        for src in inst.args:
+            if isinstance(src.ref, ir.Const):
+                registers.add("literal")
+                continue
+            producer = self.producers.get(src.ref)
+            if producer is not None and producer.op == "uniform":
+                registers.add((producer.attrs.get("name"), producer.attrs.get("register"), id(producer)))
+        return 1 if len(registers) >= 2 else 0
+
     def _computed(self, src: ir.Src) -> bool:
         """True if an instruction of its own wrote this value, so it can target any register."""
         if isinstance(src.ref, ir.Const):
@@ -314,6 +367,84 @@ class _SlotCounter:
         if span is not None and slots.total:
             key = (span.file, span.line)
             self.line_slots[key] = self.line_slots.get(key, 0) + slots.total
+
+
+def hardware_counter_items(body: ir.Block) -> set[int]:
+    """ids of the counter bookkeeping that ``rep i#`` / ``loop aL, i#`` does in hardware.
+
+    A ps_3_0 ``for (int i = 0; i < N; ++i)`` with N a literal or a uniform starts with
+    ``load $i; sge %i, N; if %c { break }`` and steps ``load $i; add %i, 1; store $i`` in its
+    continuing block.  fxc compiles it to ``rep i0`` with the count in an integer register (every
+    such loop in tests/golden/refcompile), so the exit test costs nothing.  The step is free too
+    unless the body reads ``i`` itself (then fxc keeps a float copy and adds to it).
+    """
+    free: set[int] = set()
+    for block in _blocks(body):
+        for n, item in enumerate(block.items):
+            if isinstance(item, ir.Loop):
+                counted = _counter_items(item)
+                free |= counted
+                if counted and id(item.continuing.items[0]) in counted:  # i unread: its init goes too
+                    free |= _counter_init(block.items[:n], item.continuing.items[0].attrs.get("local"))
+    return free
+
+
+def _blocks(block: ir.Block):
+    yield block
+    for item in block.items:
+        if isinstance(item, ir.If):
+            yield from _blocks(item.then)
+            yield from _blocks(item.otherwise)
+        elif isinstance(item, ir.Loop):
+            yield from _blocks(item.body)
+            yield from _blocks(item.continuing)
+
+
+def _counter_init(before: list, counter) -> set[int]:
+    for item in reversed(before):
+        if isinstance(item, ir.Inst) and item.op == "store" and item.attrs.get("local") is counter:
+            return {id(item)} if isinstance(item.args[0].ref, ir.Const) else set()
+    return set()
+
+
+def _counter_items(loop: ir.Loop) -> set[int]:
+    items = loop.body.items
+    if len(items) < 3 or not isinstance(items[2], ir.If) or not _is_conditional_break(items[2]):
+        return set()
+    load, compare, exit_if = items[:3]
+    if not (isinstance(load, ir.Inst) and load.op == "load" and not load.args
+            and isinstance(compare, ir.Inst) and compare.op in COMPARE_OPS
+            and exit_if.cond.ref is compare.result and compare.args[0].ref is load.result
+            and _loop_invariant_bound(compare.args[1], loop)):
+        return set()
+    counter = load.attrs.get("local")
+    step = _counter_step(loop.continuing, counter)
+    if step is None:
+        return set()
+    free = {id(load), id(compare), id(exit_if)}
+    body_reads = [i for i in ir.walk(loop.body) if isinstance(i, ir.Inst) and i.op in ("load", "store")
+                  and i.attrs.get("local") is counter and i is not load]
+    if not body_reads:
+        free |= {id(i) for i in step}
+    return free
+
+
+def _loop_invariant_bound(src: ir.Src, loop: ir.Loop) -> bool:
+    if isinstance(src.ref, ir.Const):
+        return True
+    defined_inside = {id(i.result) for i in ir.instructions(loop.body) if i.result is not None}
+    return id(src.ref) not in defined_inside
+
+
+def _counter_step(continuing: ir.Block, counter) -> list[ir.Inst] | None:
+    items = continuing.items
+    if len(items) != 3 or not all(isinstance(i, ir.Inst) for i in items):
+        return None
+    load, add, store = items
+    if (load.op == "load" and load.attrs.get("local") is counter and add.op == "add"
+            and store.op == "store" and store.attrs.get("local") is counter and store.args[0].ref is add.result):
+        return list(items)
+    return None
 
 
 def _is_conditional_break(node: ir.If) -> bool:

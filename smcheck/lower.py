@@ -107,6 +107,12 @@ _FLIP = {"<": ">", ">": "<", "<=": ">=", ">=": "<="}
 _NEGATED = {"<": ">=", ">=": "<", ">": "<=", "<=": ">", "==": "!=", "!=": "=="}
 
 
+def _needs_storage(sym: A.Symbol) -> bool:
+    """A ``const`` is folded into its readers, except an array: a loop may index it with its
+    counter before unrolling, so it also gets a slot (stored once; unused slots are removed)."""
+    return sym.const_value is None or sym.type.is_array
+
+
 def lower_program(unit: A.TranslationUnit, filename: str = "<none>") -> ir.Program:
     """Lower a typed translation unit; user errors raise :class:`SmcheckError` (located)."""
     return _Lowerer(unit, filename).run()
@@ -171,7 +177,7 @@ class _Lowerer:
                                                              partial=sym.precision in ("lowp", "mediump"))
             elif sym.kind == "output":
                 self.declare_output(sym, f"color{sym.location or 0}")
-            elif sym.kind in ("global", "local"):
+            elif sym.kind in ("global", "local") or sym.kind == "const" and _needs_storage(sym):
                 self.storage[sym] = self.new_storage(sym.name, sym.type)
                 if d.init is not None:
                     self.span = d.span
@@ -382,7 +388,7 @@ class _Lowerer:
     def local_decl(self, decl: A.VarDecl) -> None:
         for d in decl.declarators:
             sym = d.ref
-            if sym is None or sym.kind == "const" and sym.const_value is not None:
+            if sym is None or sym.kind == "const" and not _needs_storage(sym):
                 continue
             place = self.new_storage(sym.name, sym.type)
             self.storage[_key(sym)] = place

@@ -393,3 +393,28 @@ def test_ps_2_0_texture_results_take_a_whole_register_at_the_fetch():
     b2.output(b2.emit("add", k, swz(t2, "xy"), width=2))
     assert allocate(b2.program, texture_write_full=False).registers == 1
     assert allocate(b2.program, texture_write_full=True).registers == 2
+
+
+def _counts_of(source, profile):
+    from smcheck.compile import compile_program
+    from smcheck.frontend import compile_source
+
+    fe = compile_source(source, "t.frag")
+    assert fe.ok, fe.sink.format(fe.sources)
+    return count(compile_program(fe, profile), profile)
+
+
+def test_two_constant_registers_in_one_instruction_cost_a_mov():
+    decls = "#version 120\nuniform vec3 a; uniform vec3 b; varying float t;\n"
+    one = _counts_of(decls + "void main() { gl_FragColor = vec4(a * t + vec3(t), 1.0); }", "ps_3_0")
+    two = _counts_of(decls + "void main() { gl_FragColor = vec4(a * t + b, 1.0); }", "ps_3_0")
+    assert two.arithmetic == one.arithmetic + 1  # mad reads c0 and c1: fxc movs one first
+
+
+def test_ps30_counted_loop_counter_is_free_like_rep():
+    loop = ("#version 120\nvarying float t;\nvoid main() { float s = 0.0;\n"
+            "for (int i = 0; i < 8; ++i)\n{ s += t * BODY; }\ngl_FragColor = vec4(s); }")
+    plain = _counts_of(loop.replace("BODY", "2.0"), "ps_3_0")
+    uses_i = _counts_of(loop.replace("BODY", "float(i)"), "ps_3_0")
+    assert plain.line_slots[("t.frag", 4)] == 5  # rep + endrep; no compare, break or add for i
+    assert uses_i.line_slots[("t.frag", 4)] == 5 + 2  # a float copy of i: its initial mov and one add

@@ -258,3 +258,26 @@ def test_golden_ir(golden, shader, profile):
     assert fe.ok, fe.sink.format(fe.sources)
     program = compile_program(fe, profile, check_each_pass=True)
     golden(f"ir/{Path(shader).stem}.{profile}.txt", ir.format_program(program, stable=True))
+
+
+@pytest.mark.parametrize("profile,shader", [
+    ("ps_2_0", "ps20/normal_map.frag"), ("ps_2_0", "ps20/parallax_nv_scaled.frag"),
+    ("ps_3_0", "ps30/steep_parallax.frag"), ("ps_3_0", "ps30/relief.frag"),
+])
+def test_format_ir_golden(golden, profile, shader):
+    """``format_ir`` (what ``smcheck ir FILE --profile P`` prints) on a file path."""
+    from smcheck.compile import format_ir
+
+    text = format_ir(ROOT / "shaders" / shader, profile)
+    assert text.endswith("\n") and "output target=color0" in text
+    golden(f"ir/format_ir/{Path(shader).stem}.{profile}.txt", text.rstrip("\n"))
+
+
+def test_format_ir_applies_defines_and_reports_errors(tmp_path):
+    from smcheck.compile import format_ir
+
+    path = tmp_path / "d.frag"
+    path.write_text("#version 120\nvoid main() { gl_FragColor = vec4(SCALE); }\n")
+    assert "(0.5, 0.5, 0.5, 0.5)" in format_ir(path, "ps_2_0", defines={"SCALE": "0.5"})
+    with pytest.raises(SmcheckError):
+        format_ir(path, "ps_2_0")  # SCALE undeclared: a located front-end error

@@ -230,13 +230,38 @@ def test_madfuse_fuses_single_use_mul_into_add():
     assert "mul" not in ops(b.program)
 
 
-def test_madfuse_scales_a_constant_offset():
+def test_madfuse_keeps_a_scaled_offset_as_add_and_mul_like_fxc():
     b = Builder()
     x = b.input("x", 1)
     b.output(b.op("mul", b.op("add", x, const(-0.25)), const(4.0), sat=True))
     run(madfuse, b.program)
-    mad = next(i for i in insts(b.program) if i.op == "mad")
-    assert mad.sat and mad.args[2].ref.values == (-1.0,)
+    assert ops(b.program) == ["input", "add", "mul", "output"]
+
+
+def test_fuse_scaled_offset_still_available_on_request():
+    from smcheck.passes.util import use_counts
+
+    b = Builder()
+    x = b.input("x", 1)
+    b.output(b.op("mul", b.op("add", x, const(-0.25)), const(4.0), sat=True))
+    items = b.program.body.items
+    mul = next(i for i in items if getattr(i, "op", None) == "mul")
+    local_defs = {i.result: i for i in items if getattr(i, "result", None) is not None}
+    assert madfuse.fuse_scaled_offset(mul, local_defs, use_counts(b.program))
+    assert mul.op == "mad" and mul.sat and mul.args[2].ref.values == (-1.0,)
+
+
+def test_selects_fold_arithmetic_on_a_literal_select():
+    b = Builder()
+    c, keep = b.input("c", 1), b.input("keep", 1)
+    flag = b.op("cmp", c, const(1.0), const(0.0))
+    inverted = b.op("add", const(1.0), ir.Src(flag.ref, neg=True))
+    b.output(b.op("mul", keep, inverted))
+    run(selects, b.program)
+    run(dce, b.program)
+    assert ops(b.program) == ["input", "input", "cmp", "output"]
+    select = insts(b.program)[2]
+    assert select.args[1].ref.values == (0.0,) and select.args[2].ref is keep.ref
 
 
 def test_modifiers_turn_clamp_into_sat_on_the_producer():
@@ -401,7 +426,36 @@ def test_ircheck_names_the_pass_and_the_problem():
 
 
 def test_pipelines_per_profile():
-    assert unroll in pipeline_for("ps_2_0") and unroll not in pipeline_for("ps_3_0")
+    assert unroll in pipeline_for("ps_2_0") and unroll in pipeline_for("ps_3_0")
     assert pipeline_for("ps_2_b") == pipeline_for("ps_2_0")
     with pytest.raises(ValueError):
         pipeline_for("ps_1_4")
+
+
+def _counted_loop(trips, indexed):
+    """for (i = 0; i < trips; ++i) { x = arr[i] or x = 1 }: the shape the lowering produces."""
+    b = Builder()
+    i, arr, x = Local("i", 1), Local("arr", 1, array=4), Local("x", 1)
+    b.program.locals += [i, arr, x]
+    body = Block()
+    b.block.items.append(Inst("store", (const(0.0),), attrs={"local": i}))
+    b.block = body
+    k = b.op("load", width=1, local=i)
+    if indexed:
+        b.block.items.append(Inst("store", (b.op("load", k, width=1, local=arr),), attrs={"local": x}))
+    else:
+        b.block.items.append(Inst("store", (const(1.0),), attrs={"local": x}))
+    step = Block()
+    b.block = step
+    b.block.items.append(Inst("store", (b.op("add", b.op("load", width=1, local=i), const(1.0)),),
+                              attrs={"local": i}))
+    b.block = b.program.body
+    b.block.items.append(Loop(body, step, trip_count=trips, max_trips=trips))
+    return b
+
+
+@pytest.mark.parametrize("trips,indexed,unrolled", [(2, True, True), (7, True, False), (2, False, False)])
+def test_ps30_unrolls_only_short_loops_that_index_an_array(trips, indexed, unrolled):
+    b = _counted_loop(trips, indexed)
+    unroll.run(b.program, context_for("ps_3_0"))
+    assert any(isinstance(item, Loop) for item in b.program.body.items) is not unrolled

@@ -6,8 +6,9 @@ that broke it.  The pipelines (docs/ir.md explains the order):
 
 * ps_2_0 / ps_2_a / ps_2_b: specialise, cleanup*, unroll, cleanup*, ifconvert, cleanup*,
   selects, madfuse, modifiers, cleanup*.  No If or Loop survives.
-* ps_3_0: the same without unroll; ifconvert only flattens Ifs free of loops and breaks, and the
-  _abs source modifier is used.
+* ps_3_0: the same, but unroll only takes the loops that index a local array (no relative
+  addressing of temps); ifconvert only flattens Ifs free of loops and breaks, and the _abs source
+  modifier is used.
 
 ``cleanup*`` = mem2reg, fold, copyprop, cse, dce repeated until nothing changes.
 """
@@ -41,9 +42,7 @@ def pipeline_for(profile: str) -> list:
     """The stages for ``profile``: pass modules, or tuples of modules run to a fixed point."""
     if profile not in PROFILES:
         raise ValueError(f"unknown profile {profile!r}")
-    stages: list = [specialise, CLEANUP]
-    if profile not in FLOW_CONTROL_PROFILES:
-        stages += [unroll, CLEANUP]
+    stages: list = [specialise, CLEANUP, unroll, CLEANUP]  # ps_3_0: only loops that index arrays
     stages += [ifconvert, CLEANUP, selects, madfuse, modifiers, CLEANUP]
     return stages
 

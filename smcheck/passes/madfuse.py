@@ -1,10 +1,11 @@
-"""Multiply-add fusion: a ``mul`` read once, by an ``add`` in the same block, becomes one ``mad``;
-``(x + c1) * c2`` with constants becomes ``mad x, c2, c1*c2`` (smoothstep's scale, fxc-style)::
+"""Multiply-add fusion: a ``mul`` read once, by an ``add`` in the same block, becomes one ``mad``::
 
     %3:3 = mul %1, %2              ->   (gone)
     %4:3 = add %3, %0              ->   %4:3 = mad %1, %2, %0
-    %6:1 = add %5, -0.25           ->   (gone)
-    %7:1 = mul_sat %6, 4.0         ->   %7:1 = mad_sat %5, 4.0, -1.0
+
+``(x + c1) * c2`` stays an ``add`` and a ``mul``: fxc never rewrites it as ``mad x, c2, c1*c2``
+(smoothstep's ``add`` + ``mul_sat`` in every listing of tests/golden/refcompile), and the counts
+follow fxc.  :func:`fuse_scaled_offset` keeps that rewrite for callers that want it.
 """
 
 from __future__ import annotations
@@ -25,8 +26,6 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
         for inst in block.items:
             if isinstance(inst, Inst) and inst.op == "add":
                 changed |= _fuse_add(inst, local_defs, counts)
-            elif isinstance(inst, Inst) and inst.op == "mul":
-                changed |= _fuse_scaled_offset(inst, local_defs, counts)
     return changed
 
 
@@ -54,7 +53,8 @@ def _fuse_add(add: Inst, local_defs, counts) -> bool:
     return False
 
 
-def _fuse_scaled_offset(mul: Inst, local_defs, counts) -> bool:
+def fuse_scaled_offset(mul: Inst, local_defs, counts) -> bool:
+    """``mul (add x, c1), c2`` -> ``mad x, c2, c1*c2`` (not run by the pipeline, see above)."""
     for pos in (0, 1):
         use, scale = mul.args[pos], mul.args[1 - pos]
         add = _single_use_def(use, local_defs, counts, "add")

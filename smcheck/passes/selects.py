@@ -49,6 +49,45 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
                 continue
             items.append(item)
         block.items = items
+    return _select_peepholes(program) or changed
+
+
+def _select_peepholes(program: ir.Program) -> bool:
+    """Arithmetic on a select between literals folds into the select, as fxc does::
+
+        %2 = cmp %1, 1.0, 0.0 ; %3 = add 1.0, -%2    ->   %3 = cmp %1, 0.0, 1.0
+        %2 = cmp %1, 0.0, 1.0 ; %4 = mul %x, %2      ->   %4 = cmp %1, 0.0, %x
+
+    (steep parallax's ``searching *= 1.0 - step(height, surface)``: fxc's listing has one ``cmp``
+    per step.)  The select must be read only by that instruction.
+    """
+    counts = use_counts(program)
+    defs = definitions(program)
+    changed = False
+    for inst in ir.instructions(program.body):
+        if inst.op not in ("add", "mul") or inst.sat or inst.result is None:
+            continue
+        for pos in (0, 1):
+            sel_src, other = inst.args[pos], inst.args[1 - pos]
+            sel = defs.get(sel_src.ref) if isinstance(sel_src.ref, Value) else None
+            if (sel is None or sel.op != "cmp" or sel.sat or sel_src.abs or counts.get(sel.result, 0) != 1
+                    or sel.result.width != 1 or inst.result.width != 1):
+                continue
+            arms = [const_values(a) for a in sel.args[1:]]
+            if any(v is None or len(set(v)) != 1 for v in arms):
+                continue
+            a, b = (v[0] for v in arms)
+            if inst.op == "add" and sel_src.neg and const_values(other) is not None and len(set(const_values(other))) == 1:
+                k = const_values(other)[0]
+                inst.op, inst.args = "cmp", (sel.args[0], const_src([k - a]), const_src([k - b]))
+            elif inst.op == "mul" and not sel_src.neg and {a, b} <= {0.0, 1.0}:
+                pick = lambda v: other if v == 1.0 else const_src([0.0])
+                inst.op, inst.args = "cmp", (sel.args[0], pick(a), pick(b))
+            else:
+                continue
+            counts[sel.result] = 0
+            changed = True
+            break
     return changed
 
 

@@ -1,5 +1,11 @@
 """Full loop unrolling for the profiles without flow control (ps_2_0, ps_2_a, ps_2_b).
 
+In ps_3_0 only short loops (at most ``PS30_UNROLL_TRIPS`` iterations) that index a local array
+with the counter are unrolled.  Temps ``r#`` have no relative addressing in D3D9; fxc unrolls the
+2-trip Gaussian kernel of ``v120_const_arrays_kernel`` but keeps the 7-trip loop of
+``v330_pom_soft_shadow`` as ``rep`` and reads its array through a compare/select chain (which
+the cost model charges).
+
 A loop with a known trip count (or a known bound, ``max_trips``) is replaced by that many copies of
 its body and continuing block, each with fresh Values.  A loop whose count cannot be known is a
 located error, worded as Microsoft's compiler words it (X3511).
@@ -23,31 +29,45 @@ from .. import ir
 from ..diagnostics import SmcheckError
 from ..ir import Block, Break, Continue, If, Inst, Local, Loop, Return, Src
 from ..ops import OPS
-from .util import PassContext, clone_block, const_src, contains
+from .util import PassContext, clone_block, const_src, const_values, contains
 
 NAME = "unroll"
+PS30_UNROLL_TRIPS = 3  # measured: 2 trips unrolled by fxc, 4, 7 and 11 kept as rep
 MAX_UNROLL = 1024  # iterations; beyond this fxc gives up as well
 X3511 = "unable to unroll loop, loop does not appear to terminate in a timely manner"
 
 
 def run(program: ir.Program, ctx: PassContext) -> bool:
-    if ctx.flow_control:
+    wanted = indexes_local_array if ctx.flow_control else (lambda loop: True)
+    return _unroll_block(program.body, program, wanted)
+
+
+def indexes_local_array(loop: Loop) -> bool:
+    """True if ``loop`` is short and loads or stores a local at a non-constant index."""
+    trips = loop.trip_count if loop.trip_count is not None else loop.max_trips
+    if trips is None or trips > PS30_UNROLL_TRIPS:
         return False
-    return _unroll_block(program.body, program)
+    for item in ir.walk(loop.body):
+        if isinstance(item, Inst) and item.op in ("load", "store") and isinstance(item.attrs.get("local"), Local):
+            index = item.args[-1] if (item.op == "load" and item.args) or len(item.args) > 1 else None
+            if index is not None and const_values(index) is None:
+                return True
+    return False
 
 
-def _unroll_block(block: Block, program: ir.Program) -> bool:
+def _unroll_block(block: Block, program: ir.Program, wanted) -> bool:
     changed = False
     items: list = []
     for item in block.items:
         if isinstance(item, If):
-            changed |= _unroll_block(item.then, program) | _unroll_block(item.otherwise, program)
+            changed |= _unroll_block(item.then, program, wanted) | _unroll_block(item.otherwise, program, wanted)
         elif isinstance(item, Loop):
-            _unroll_block(item.body, program)  # innermost first
-            _unroll_block(item.continuing, program)
-            items += unroll(item, program)
-            changed = True
-            continue
+            changed |= _unroll_block(item.body, program, wanted)  # innermost first
+            changed |= _unroll_block(item.continuing, program, wanted)
+            if wanted(item):
+                items += unroll(item, program)
+                changed = True
+                continue
         items.append(item)
     block.items = items
     return changed
