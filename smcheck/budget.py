@@ -5,6 +5,10 @@
 Front-end and lowering errors become the result's diagnostics (``fits`` is then false), never
 exceptions.  :func:`render_text` and :func:`render_json` format a list of results.
 
+:func:`check_scene` is ``smcheck budget --scene``: a scene's shader counted generically and
+specialised on the scene's uniforms (docs/specialisation.md), formatted side by side by
+:func:`render_scene_text` / :func:`render_scene_json`; :func:`cmd_budget_scene` is the CLI's entry.
+
 Profile choice, strongest first: the explicit ``profile`` argument (``--profile``), a
 ``// smcheck: profile=ps_2_0`` comment in the shader, the nearest folder named ``ps20`` /
 ``ps2a`` / ``ps2b`` / ``ps30`` (or a profile name), else ps_3_0.
@@ -60,6 +64,11 @@ class BudgetResult:
     violations: list[Violation] = field(default_factory=list)
     diagnostics: list[Diagnostic] = field(default_factory=list)
     sources: dict[str, str] = field(default_factory=dict)  # for caret excerpts and line text
+    # set by check_scene only: the scene file, the uniforms it fixed (specialised result) and
+    # what specialising on them removed (specialise.removed_by_specialisation)
+    scene: str | None = None
+    fixed_uniforms: dict = field(default_factory=dict)
+    removed: list[str] = field(default_factory=list)
 
     @property
     def fits(self) -> bool:
@@ -105,23 +114,36 @@ def check_file(
     result.diagnostics.extend(frontend.sink.items)
     if not frontend.ok:
         return result
+    return _compile_and_count(frontend, result)[0]
+
+
+def _compile_and_count(frontend, result: BudgetResult, constants: dict | None = None):
+    """Lower ``frontend`` for ``result.profile`` (specialised on ``constants``) and count it.
+
+    Returns ``(result, program)``; the program is None when lowering failed (the errors are
+    then in ``result.diagnostics``).
+    """
+    program = None
     try:
         from .compile import compile_program
 
-        program = compile_program(frontend, name)
+        if constants is None:
+            program = compile_program(frontend, result.profile)
+        else:
+            program = compile_program(frontend, result.profile, constants=constants)
     except ModuleNotFoundError as exc:
         if exc.name != f"{__package__}.compile":
             raise
         result.diagnostics.append(Diagnostic("error", None, "the IR lowering stage (smcheck.compile) is not installed", code="E-internal"))
-        return result
+        return result, None
     except SmcheckError as exc:
         result.diagnostics.extend(d for d in exc.diagnostics if d not in result.diagnostics)
-        return result
+        return result, None
     finally:
         result.diagnostics.extend(d for d in frontend.sink.items if d not in result.diagnostics)
     if program is None or any(d.severity == "error" for d in result.diagnostics):
-        return result
-    return check_program(program, name, result)
+        return result, None
+    return check_program(program, result.profile, result), program
 
 
 def check_program(program, profile: str, result: BudgetResult | None = None) -> BudgetResult:
@@ -204,7 +226,8 @@ def _shader_text(result: BudgetResult, use_rich: bool) -> str:
 
 
 def _reason_text(reason: str) -> str:
-    return {"option": "from --profile", "comment": "from the smcheck comment", "default": "default"}.get(
+    return {"option": "from --profile", "comment": "from the smcheck comment", "scene": "from the scene",
+            "default": "default"}.get(
         reason, f"from the {reason}"
     )
 
@@ -308,3 +331,208 @@ def _summary(results: Sequence[BudgetResult]) -> str:
     too_big = len(results) - fit - failed
     noun = "shader" if len(results) == 1 else "shaders"
     return f"{len(results)} {noun}: {fit} fit, {too_big} do not fit, {failed} with errors"
+
+
+# ---------------------------------------------------------------- scenes: generic vs specialised
+def check_scene(
+    scene_path: str | Path, profile: str | None = None, defines: Mapping[str, str] | None = None
+) -> tuple[BudgetResult, BudgetResult]:
+    """``(generic, specialised)`` budgets of a scene's shader (docs/specialisation.md).
+
+    Both are compiled with the scene's ``[defines]`` and ``defines`` on top (macros are
+    compile-time, so the generic build takes them too).  The specialised build also turns every
+    uniform the scene gives a value into a constant.  Profile: ``profile``, else the scene's
+    ``profile`` key (both count as explicit), else :func:`select_profile`'s rules.  A scene that
+    does not load gives two uncounted results carrying its located diagnostics; a scene that
+    does not match its shader's interface leaves the generic result counted and the specialised
+    one uncounted.
+    """
+    from .frontend import load_shader
+    from .scene import load_scene, validate_against_shader
+    from .specialise import removed_by_specialisation, scene_constants, scene_defines, shader_interface
+
+    try:
+        scene = load_scene(scene_path)
+    except SmcheckError as exc:
+        return _unloadable_scene(scene_path, profile, exc.diagnostics)
+    frontend = load_shader(scene.shader_path, scene_defines(scene, defines))
+    text = frontend.sources.get(frontend.filename, "")
+    name, reason = select_profile(scene.shader_path, text, profile if profile is not None else scene.profile)
+    if profile is None and scene.profile is not None:
+        reason = "scene"
+    sources = {**frontend.sources, str(scene.path): _read_text(scene.path)}
+    shown = _display_path(scene.shader_path)
+    generic, special = (BudgetResult(shown, name, reason, sources=dict(sources), scene=str(scene.path)) for _ in range(2))
+    special.fixed_uniforms = scene_constants(scene)
+    for result in (generic, special):
+        result.diagnostics.extend(frontend.sink.items)
+    if not frontend.ok:
+        return generic, special
+    special.diagnostics.extend(validate_against_shader(scene, *shader_interface(frontend.unit)))
+    generic, generic_program = _compile_and_count(frontend, generic)
+    if any(d.severity == "error" for d in special.diagnostics):
+        return generic, special
+    special, special_program = _compile_and_count(frontend, special, special.fixed_uniforms)
+    if generic_program is not None and special_program is not None:
+        special.removed = removed_by_specialisation(
+            generic_program, special_program, generic.counts.line_slots, special.counts.line_slots, sources)
+    return generic, special
+
+
+def _unloadable_scene(scene_path, profile, diagnostics) -> tuple[BudgetResult, BudgetResult]:
+    name = profile if profile is not None else DEFAULT_PROFILE
+    reason = "option" if profile is not None else "default"
+    sources = {str(scene_path): _read_text(scene_path)}
+    return tuple(BudgetResult(str(scene_path), name, reason, diagnostics=list(diagnostics), sources=dict(sources),
+                              scene=str(scene_path)) for _ in range(2))
+
+
+def _display_path(path: Path) -> str:
+    """``path`` relative to the working folder when it lies inside it (shipped shaders resolve to
+    an absolute path), else as is."""
+    try:
+        return str(Path(path).relative_to(Path.cwd()))
+    except ValueError:
+        return str(path)
+
+
+def _read_text(path) -> str:
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return ""
+
+
+ScenePair = tuple[BudgetResult, BudgetResult]
+
+
+def render_scene_json(pairs: Sequence[ScenePair]) -> str:
+    """``{"results": [...]}``: each entry is the generic result's object (as :func:`render_json`)
+    with ``specialised`` (the same keys as ``counts``) and ``removed`` after ``counts``, and
+    ``scene``, ``specialised_fits``, ``fixed_uniforms``, ``specialised_diagnostics`` at the end."""
+    return json.dumps({"results": [_scene_json(g, s) for g, s in pairs]}, indent=2, ensure_ascii=False)
+
+
+def _scene_json(generic: BudgetResult, special: BudgetResult) -> dict:
+    base, other = _result_json(generic), _result_json(special)
+    entry = {}
+    for key, value in base.items():
+        entry[key] = value
+        if key == "counts":
+            entry["specialised"] = other["counts"]
+            entry["removed"] = list(special.removed)
+    entry["scene"] = generic.scene
+    entry["specialised_fits"] = special.fits
+    entry["fixed_uniforms"] = {name: _json_value(v) for name, v in special.fixed_uniforms.items()}
+    entry["specialised_diagnostics"] = [d for d in other["diagnostics"] if d not in base["diagnostics"]]
+    return entry
+
+
+def _json_value(value):
+    return list(value) if isinstance(value, tuple) else value
+
+
+def render_scene_text(pairs: Sequence[ScenePair], removed_limit: int = 12) -> str:
+    """Per scene: generic | specialised | delta | limit for every count, what specialisation
+    removed (at most ``removed_limit`` items, then a count) and a verdict line for each build."""
+    parts = [_scene_text(g, s, removed_limit) for g, s in pairs]
+    fit = sum(1 for _, s in pairs if s.fits)
+    noun = "scene" if len(pairs) == 1 else "scenes"
+    parts.append(f"{len(pairs)} {noun}: {fit} fit once specialised, {len(pairs) - fit} do not")
+    return "\n\n".join(parts) + "\n"
+
+
+def _scene_text(generic: BudgetResult, special: BudgetResult, removed_limit: int) -> str:
+    head = f"{generic.scene}: {generic.file}" if generic.scene != generic.file else f"{generic.scene}"
+    lines = [f"{head}: {generic.profile} ({_reason_text(generic.profile_reason)})"]
+    if special.fixed_uniforms:
+        from .specialise import format_value
+
+        fixed = ", ".join(f"{n} = {format_value(v)}" for n, v in special.fixed_uniforms.items())
+        lines.append(f"  fixed by the scene: {fixed}")
+    if generic.counts is not None or special.counts is not None:
+        lines.append(_pair_table(generic, special))
+    if special.removed:
+        lines.append("  removed by specialisation:")
+        lines += [f"    {item}" for item in special.removed[:removed_limit]]
+        if len(special.removed) > removed_limit:
+            lines.append(f"    ... and {len(special.removed) - removed_limit} more")
+    elif generic.counts is not None and special.counts is not None:
+        lines.append("  removed by specialisation: nothing")
+    lines.append("  generic:     " + _verdict(generic).strip())
+    lines.append("  specialised: " + _verdict(special).strip())
+    return "\n".join(lines)
+
+
+def _pair_table(generic: BudgetResult, special: BudgetResult) -> str:
+    limits = get_profile(generic.profile).limits if generic.profile in PROFILE_NAMES else None
+    rows = [("count", "generic", "specialised", "delta", "limit", "")]
+    for key, attr, lim, label in ROWS:
+        g, s = (_count_cell(r, attr, key) for r in (generic, special))
+        delta = _delta(generic, special, attr)
+        limit = getattr(limits, lim) if limits is not None else None
+        mark = "" if special.counts is None else (BAD_MARK if key in {v.key for v in special.violations} else OK_MARK)
+        rows.append((label, g, s, delta, "-" if limit is None else str(limit), mark))
+    widths = [max(len(r[i]) for r in rows) for i in range(5)]
+    return "\n".join(
+        f"  {label:<{widths[0]}}  {g:>{widths[1]}}  {s:>{widths[2]}}  {d:>{widths[3]}}  {lim:>{widths[4]}}  {mark}".rstrip()
+        for label, g, s, d, lim, mark in rows
+    )
+
+
+def _count_cell(result: BudgetResult, attr: str, key: str) -> str:
+    """A count, 'unbounded' for an unbounded executed count, '-' if not counted; a ✗ marks a
+    count over its limit."""
+    if result.counts is None:
+        return "-"
+    used = getattr(result.counts, attr)
+    text = "unbounded" if used is None else str(used)
+    return text + (" " + BAD_MARK if key in {v.key for v in result.violations} else "")
+
+
+def _delta(generic: BudgetResult, special: BudgetResult, attr: str) -> str:
+    if generic.counts is None or special.counts is None:
+        return ""
+    g, s = getattr(generic.counts, attr), getattr(special.counts, attr)
+    if g is None or s is None:
+        return "" if g == s else ("bounded" if g is None else "unbounded")
+    return f"{s - g:+d}" if s != g else "0"
+
+
+def cmd_budget_scene(
+    scene_path: str | Path | Sequence[str | Path],
+    profile: str | None = None,
+    defines: Mapping[str, str] | None = None,
+    fmt: str = "text",
+    stderr=None,
+) -> tuple[str, int]:
+    """What ``smcheck budget --scene`` prints on stdout, and its exit code.
+
+    Exit 0 when every scene's specialised shader fits, 1 when one does not (or has errors),
+    2 for a usage error (an unknown profile, an unknown format, a scene path that does not
+    exist).  Diagnostics, located and with caret excerpts, go to ``stderr`` (default
+    ``sys.stderr``), as for ``smcheck budget``; the JSON report also carries them.
+    """
+    import sys
+
+    from .diagnostics import format_diagnostic
+
+    stderr = stderr if stderr is not None else sys.stderr
+    paths = [scene_path] if isinstance(scene_path, (str, Path)) else list(scene_path)
+    if fmt not in ("text", "json"):
+        return f"smcheck: error: unknown format {fmt!r} (text or json)\n", 2
+    missing = [p for p in paths if not Path(p).exists()]
+    if missing or not paths:
+        return f"smcheck: error: {missing[0] if missing else '--scene'}: no such scene file\n", 2
+    try:
+        pairs = [check_scene(p, profile, defines) for p in paths]
+    except SmcheckError as exc:  # an unknown explicit profile
+        return "".join(f"smcheck: error: {d.message}\n" for d in exc.diagnostics), 2
+    for generic, special in pairs:
+        printed = set()
+        for diag in [*generic.diagnostics, *special.diagnostics]:
+            if diag not in printed:
+                printed.add(diag)
+                print(format_diagnostic(diag, special.sources), file=stderr)
+    render = render_scene_json if fmt == "json" else render_scene_text
+    return render(pairs), 0 if all(special.fits for _, special in pairs) else 1
