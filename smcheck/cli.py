@@ -101,6 +101,262 @@ def cmd_budget(args: argparse.Namespace) -> int:
     return EXIT_OK if all(r.fits for r in results) else EXIT_FAIL
 
 
+# ---------------------------------------------------------------- run / render / compare / demo
+PRECISION_CHOICES = ("fp32", "fp24", "fp16", "fp64")
+
+
+class CliError(Exception):
+    """A bad input file or output path of the image commands (exit 1, no traceback)."""
+
+
+def print_diagnostics(diagnostics) -> None:
+    """Located diagnostics with caret excerpts from the files they name; unlocated ones as
+    ``smcheck: error: ...``."""
+    from .diagnostics import format_diagnostic
+
+    sources: dict[str, str] = {}
+    for diag in diagnostics:
+        name = diag.span.file if diag.span else None
+        if name and name not in sources:
+            try:
+                sources[name] = Path(name).read_text(encoding="utf-8")
+            except (OSError, UnicodeDecodeError):
+                sources[name] = ""
+    for diag in diagnostics:
+        text = format_diagnostic(diag, sources)
+        print(text if diag.span else f"smcheck: {text}", file=sys.stderr)
+
+
+def print_warnings(warnings) -> None:
+    if warnings:
+        print_diagnostics(warnings)
+
+
+def planned_outputs(args: argparse.Namespace, names: Sequence[str]) -> dict[str, Path]:
+    """The output paths asked for, checked before any work: their folder must exist."""
+    outputs = {}
+    for name in names:
+        value = getattr(args, name, None)
+        if not value:
+            continue
+        path = Path(value)
+        folder = path.parent if str(path.parent) else Path(".")
+        if not folder.is_dir():
+            raise CliError(f"{value}: folder {folder} does not exist")
+        if path.is_dir():
+            raise CliError(f"{value}: is a folder, expected a file name")
+        outputs[name] = path
+    return outputs
+
+
+def _replace_atomically(path: Path, write, suffix: str | None = None) -> None:
+    """``write(tmp_path)`` into a temporary file in the same folder, then rename it to ``path``:
+    a failed run never leaves a half-written file or overwrites the user's old one."""
+    import tempfile
+
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix or path.suffix, dir=path.parent)
+    os.close(fd)
+    try:
+        write(tmp)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; outputs get the usual mode
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_png(path: Path, image) -> None:
+    """Float RGBA (NaN = transparent, compare.save_png's conversion) or uint8 RGB(A) as PNG."""
+    from .compare import save_png
+
+    _replace_atomically(path, lambda tmp: save_png(tmp, image), suffix=".png")
+
+
+def write_npy(path: Path, image) -> None:
+    import numpy as np
+
+    def save(tmp: str) -> None:
+        with open(tmp, "wb") as handle:
+            np.save(handle, np.ascontiguousarray(image, np.float32))
+
+    _replace_atomically(path, save)
+
+
+def write_outputs(outputs: dict[str, Path], color, heat=None) -> None:
+    if "output" in outputs:
+        write_png(outputs["output"], color)
+    if "npy" in outputs:
+        write_npy(outputs["npy"], color)
+    if "heatmap" in outputs and heat is not None:
+        write_png(outputs["heatmap"], heatmap_image(*heat))
+
+
+def heatmap_image(*counts):
+    """Counts per pixel side by side, each scaled to its own maximum: black, red, yellow, white."""
+    import numpy as np
+
+    panels = []
+    for count in counts:
+        covered = ~np.isnan(count)
+        top = float(np.nanmax(count)) if covered.any() else 0.0
+        t = np.where(covered, np.nan_to_num(count) / (top or 1.0), 0.0)
+        rgb = np.stack([np.clip(3 * t, 0, 1), np.clip(3 * t - 1, 0, 1), np.clip(3 * t - 2, 0, 1)], axis=-1)
+        panels.append((rgb * 255 + 0.5).astype(np.uint8))
+    return np.concatenate(panels, axis=1)
+
+
+def nanmean(values) -> float:
+    import numpy as np
+
+    return float(np.nanmean(values)) if (~np.isnan(values)).any() else 0.0
+
+
+def nanmax(values) -> float:
+    import numpy as np
+
+    return float(np.nanmax(values)) if (~np.isnan(values)).any() else 0.0
+
+
+def load_scene_or_fail(path: str):
+    from .scene import load_scene
+
+    if not Path(path).is_file():
+        raise CliError(f"{path}: no such scene file")
+    return load_scene(path)
+
+
+def render(scene, defines, shader: str | None = None, time_frames: int = 0):
+    from dataclasses import replace
+
+    from .render import render_scene
+
+    if shader is not None:
+        scene = replace(scene, shader_path=Path(shader))
+    return render_scene(scene, defines=defines, time_frames=time_frames)
+
+
+def image_from_spec(spec: str, defines: dict[str, str]):
+    """``run:SCENE[@SHADER]``, ``render:SCENE[@SHADER]`` or a ``.npy`` path -> float32 (H, W, 4)."""
+    kind, sep, rest = spec.partition(":")
+    if sep and kind in ("run", "render"):
+        scene_path, _, shader = rest.partition("@")
+        if shader and not Path(shader).is_file():
+            raise CliError(f"{spec}: no such shader file {shader}")
+        scene = load_scene_or_fail(scene_path)
+        if kind == "render":
+            return render(scene, defines, shader or None).color
+        from .runscene import run_scene
+
+        result = run_scene(scene, shader_override=shader or None, defines=defines)
+        print_warnings(result.warnings)
+        return result.color
+    return load_npy(spec)
+
+
+def load_npy(path: str):
+    import numpy as np
+
+    if not Path(path).is_file():
+        raise CliError(f"{path}: no such file (expected run:SCENE, render:SCENE[@SHADER] or an .npy file)")
+    try:
+        image = np.load(path, allow_pickle=False)
+    except (ValueError, OSError, EOFError) as exc:
+        raise CliError(f"{path}: not a readable .npy file ({exc})") from None
+    if image.ndim == 2:
+        image = image[..., None]
+    if image.ndim != 3 or not 1 <= image.shape[2] <= 4 or not np.issubdtype(image.dtype, np.floating):
+        raise CliError(f"{path}: expected a float (height, width, 4) image, got {image.dtype} {image.shape}")
+    return image.astype(np.float32, copy=False)
+
+
+def comparison_text(name_a: str, name_b: str, result) -> str:
+    lines = [f"{name_a} vs {name_b}: {result.pixels} pixels compared",
+             f"  max_abs {result.max_abs:.6g} ({result.max_abs * 255:.2f}/255), rmse {result.rmse:.3g}, "
+             f"PSNR {result.psnr_db:.1f} dB, over 1/255: {result.frac_over_1_255 * 100:.3f}%"]
+    if result.coverage_mismatch:
+        lines.append(f"  coverage differs at {result.coverage_mismatch} pixels")
+    for w in result.worst[:5]:
+        lines.append(f"  row {w['row']} col {w['col']}: |d| {w['abs']:.4g}  A {_rgba(w['a'])}  B {_rgba(w['b'])}")
+    return "\n".join(lines)
+
+
+def _rgba(values) -> str:
+    return "(" + ", ".join(f"{v:.4f}" for v in values) + ")"
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    from . import runscene
+
+    outputs = planned_outputs(args, ("output", "npy", "heatmap"))
+    scene = load_scene_or_fail(args.scene)
+    result = runscene.run_scene(scene, profile=args.profile, precision=args.precision,
+                                defines=parse_defines(args.define))
+    print_warnings(result.warnings)
+    write_outputs(outputs, result.color, heat=(result.executed, result.texture_reads))
+    print(f"{args.scene}: ran {scene.shader_path.name} as {result.profile} ({result.profile_reason}), "
+          f"{result.precision}, {scene.width}x{scene.height}, {int(result.covered.sum())} pixels in "
+          f"{result.seconds * 1e3:.0f} ms; executed per pixel mean {nanmean(result.executed):.1f}, "
+          f"texture reads mean {nanmean(result.texture_reads):.1f} (max {nanmax(result.texture_reads):.0f})")
+    if result.limited_pixels:
+        print(f"{args.scene}: warning: {result.limited_pixels} pixels hit the {result.profile} loop or "
+              f"executed-instruction limit", file=sys.stderr)
+    return EXIT_OK
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+
+    outputs = planned_outputs(args, ("output", "npy"))
+    scene = load_scene_or_fail(args.scene)
+    result = render(scene, parse_defines(args.define), time_frames=20 if args.time else 0)
+    write_outputs(outputs, result.color)
+    line = f"{args.scene}: rendered {scene.shader_path.name} on {result.renderer}, {scene.width}x{scene.height}"
+    if args.time:
+        gpu = "n/a" if result.gpu_ms is None else f"{result.gpu_ms:.2f} ms"
+        line += f"; median of {result.frames} frames: wall {result.wall_ms:.2f} ms, GPU timer {gpu}"
+    print(line)
+    return EXIT_OK
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    import json
+
+    from .compare import compare_images, difference_image
+
+    outputs = planned_outputs(args, ("diff",))
+    if args.tolerance is not None and not args.tolerance >= 0:
+        raise UsageError(f"--tolerance {args.tolerance}: expected a number >= 0")
+    a = image_from_spec(args.a, parse_defines(args.define))
+    b = image_from_spec(args.b, parse_defines(args.define))
+    if a.shape[:2] != b.shape[:2]:
+        raise CliError(f"image sizes differ: {args.a} is {a.shape[1]}x{a.shape[0]}, "
+                              f"{args.b} is {b.shape[1]}x{b.shape[0]}")
+    result = compare_images(a, b)
+    if outputs.get("diff"):
+        write_png(outputs["diff"], difference_image(a, b))
+    if args.format == "json":
+        data = result.to_json()
+        print(json.dumps({k: data[k] for k in ("pixels", "max_abs", "rmse", "psnr_db", "frac_over_1_255",
+                                                "coverage_mismatch", "worst")}, indent=2))
+    else:
+        print(comparison_text(args.a, args.b, result))
+    if args.tolerance is not None and result.max_abs > args.tolerance:
+        print(f"smcheck: max_abs {result.max_abs:.6g} exceeds --tolerance {args.tolerance:g}", file=sys.stderr)
+        return EXIT_FAIL
+    return EXIT_OK
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from . import demo
+
+    outputs = planned_outputs(args, ("output",))
+    figure = demo.figure1(size=args.size)
+    write_png(outputs["output"], figure)
+    print(f"wrote {outputs['output']}")
+    return EXIT_OK
+
+
 # ---------------------------------------------------------------- wiring
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="smcheck", description=__doc__.splitlines()[0])
@@ -120,7 +376,52 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
     p.set_defaults(func=cmd_budget)
+
+    p = sub.add_parser("run", help="run a scene's shader in the CPU interpreter with D3D9 semantics")
+    p.add_argument("scene", metavar="SCENE", help="scene file (.toml)")
+    p.add_argument("-o", "--output", metavar="PNG", help="write the image as PNG")
+    p.add_argument("--npy", metavar="NPY", help="write float32 RGBA (H, W, 4), NaN off the quad")
+    p.add_argument("--profile", choices=PROFILE_CHOICES, help="profile to compile and run for (default: scene, comment, folder)")
+    p.add_argument("--precision", choices=PRECISION_CHOICES, help="arithmetic (default: ps_3_0 fp32, ps_2_x fp24)")
+    p.add_argument("--heatmap", metavar="PNG", help="write executed instructions (left) and texture reads (right) per pixel")
+    p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
+    p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("render", help="render a scene with OpenGL (moderngl, headless EGL)")
+    p.add_argument("scene", metavar="SCENE", help="scene file (.toml)")
+    p.add_argument("-o", "--output", metavar="PNG", help="write the image as PNG")
+    p.add_argument("--npy", metavar="NPY", help="write float32 RGBA (H, W, 4), NaN off the quad")
+    p.add_argument("--time", action="store_true", help="draw 20 more frames and print the median frame time")
+    p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
+    p.set_defaults(func=cmd_render)
+
+    p = sub.add_parser("compare", help="compare two images: run:SCENE, render:SCENE[@SHADER] or a .npy file")
+    p.add_argument("a", metavar="A")
+    p.add_argument("b", metavar="B")
+    p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
+    p.add_argument("--diff", metavar="PNG", help="write |A - B| x16 as PNG (magenta: coverage differs)")
+    p.add_argument("--tolerance", type=float, metavar="X", help="exit 1 when max_abs > X")
+    p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro for both sides")
+    p.set_defaults(func=cmd_compare)
+
+    p = sub.add_parser("demo", help="Figure 1: normal, parallax, steep parallax (ps30) and its ps_2_0 fallback")
+    p.add_argument("-o", "--output", metavar="PNG", default="figure1.png", help="output PNG (default: figure1.png)")
+    p.add_argument("--size", type=int, default=256, metavar="N", help="panel size in pixels (default: 256)")
+    p.set_defaults(func=cmd_demo)
     return parser
+
+
+def _user_error(exc: Exception) -> int | None:
+    """Print a user error from the image sub-commands (diagnostics, bad files); None if not one."""
+    from .diagnostics import SmcheckError
+
+    if isinstance(exc, SmcheckError):
+        print_diagnostics(exc.diagnostics)
+        return EXIT_FAIL
+    if isinstance(exc, CliError):
+        print(f"smcheck: error: {exc}", file=sys.stderr)
+        return EXIT_FAIL
+    return None
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -138,7 +439,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return EXIT_OK
-    except Exception as exc:  # an smcheck bug, not a user error: say so, distinctly
+    except Exception as exc:  # a user error of the image commands, else an smcheck bug: say so
+        handled = _user_error(exc)
+        if handled is not None:
+            return handled
         print(f"smcheck: internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
         print("smcheck: this is a bug in smcheck; rerun with SMCHECK_TRACEBACK=1 to see where", file=sys.stderr)
         if os.environ.get("SMCHECK_TRACEBACK"):

@@ -6,8 +6,11 @@ rounding of every result, ``_sat``, quad derivatives, the texture unit of ``samp
 profile's run-time limits.  docs/interpreter.md explains the design; in short:
 
 * **Lanes** come in 2x2 quads: lanes 4k..4k+3 are (x0,y0), (x1,y0), (x0,y1), (x1,y1) of one quad
-  (window coordinates, y up).  ``dsx`` / ``dsy`` and implicit texture LOD are *coarse* quad
-  differences: ddx = v[x1,y0] - v[x0,y0], ddy = v[x0,y1] - v[x0,y0], shared by the four lanes.
+  (window coordinates, y up).  Implicit texture LOD uses *coarse* quad differences:
+  ddx = v[x1,y0] - v[x0,y0], ddy = v[x0,y1] - v[x0,y0], shared by the four lanes.  ``dsx`` /
+  ``dsy`` are coarse too by default; ``derivatives='fine'`` makes them per row / per column
+  (ddx of a lane = the difference along its own row), which is what llvmpipe computes for
+  dFdx / dFdy (measured, docs/equivalence.md).
 * **Frames**: values live in a frame, a set of whole quads of the tile.  An ``If`` runs each side
   in a frame of only the quads that take it (the other lanes of such a quad ride along as
   *passengers*: they compute, for derivatives, but their effects are masked); lanes that leave
@@ -175,7 +178,8 @@ class _Compiler:
     """Turns IR items into closures; one instance per run (it captures that run's data)."""
 
     def __init__(self, program: ir.Program, mode: PrecisionMode, quad: int, limits: Limits,
-                 uniforms: dict[str, np.ndarray], samplers: Mapping[str, object]):
+                 uniforms: dict[str, np.ndarray], samplers: Mapping[str, object],
+                 derivatives: str = "coarse"):
         self.program = program
         self.mode = mode
         self.dtype = mode.dtype
@@ -183,6 +187,7 @@ class _Compiler:
         self.limits = limits
         self.uniforms = uniforms
         self.samplers = samplers
+        self.difference = _fine_difference if derivatives == "fine" else _quad_difference
         self.local_ids: dict[int, ir.Local] = {}
 
     # ------------------------------------------------------------ sources
@@ -281,11 +286,11 @@ class _Compiler:
         (src,) = [self.reader(s) for s in inst.args]
         finish, vid = self.finisher(inst), inst.result.id
         axis = 1 if inst.op == "dsx" else 2  # lane of the quad that differs in x / in y
-        quad = self.quad
+        quad, difference = self.quad, self.difference
 
         def run(ctx):
             f = ctx.frame
-            f.vals[vid] = finish(_quad_difference(src(f), axis, quad))
+            f.vals[vid] = finish(difference(src(f), axis, quad))
         return run
 
     def texture(self, inst: ir.Inst):
@@ -625,6 +630,27 @@ def _quad_difference(value: np.ndarray, lane: int, quad: int) -> np.ndarray:
     return np.repeat(d, 4, axis=1)
 
 
+def _fine_difference(value: np.ndarray, lane: int, quad: int) -> np.ndarray:
+    """Fine derivative: along each lane's own row (``lane`` 1, x) or own column (``lane`` 2, y).
+
+        >>> _fine_difference(np.array([[0.0, 1.0, 10.0, 13.0]]), 1, 4).tolist()
+        [[1.0, 1.0, 3.0, 3.0]]
+        >>> _fine_difference(np.array([[0.0, 1.0, 10.0, 13.0]]), 2, 4).tolist()
+        [[10.0, 12.0, 10.0, 12.0]]
+    """
+    width, n = value.shape
+    if n == 1 or quad == 1:
+        return np.zeros((width, 1) if n == 1 else (width, n), value.dtype)
+    q = value.reshape(width, n // 4, 4)
+    if lane == 1:  # rows (x0,y0)-(x1,y0) and (x0,y1)-(x1,y1)
+        low, high = q[:, :, 1] - q[:, :, 0], q[:, :, 3] - q[:, :, 2]
+        d = np.stack([low, low, high, high], axis=2)
+    else:  # columns (x0,y0)-(x0,y1) and (x1,y0)-(x1,y1)
+        left, right = q[:, :, 2] - q[:, :, 0], q[:, :, 3] - q[:, :, 1]
+        d = np.stack([left, right, left, right], axis=2)
+    return d.reshape(width, n)
+
+
 def _element_index(index: np.ndarray, size: int, n: int) -> np.ndarray:
     """An array index per lane, rounded and clamped (out of range is undefined in GLSL)."""
     return np.clip(np.rint(index), 0, size - 1).astype(np.intp)
@@ -744,7 +770,8 @@ def _sequence(steps: list[Step], quad: int) -> Callable[[_Ctx], "np.ndarray | No
 def run(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Mapping[str, np.ndarray],
         samplers: Mapping[str, object], *, precision: str = "fp32", quad_layout: bool = True,
         limits: Limits | None = None, covered: np.ndarray | None = None, lanes: int | None = None,
-        honour_partial: bool = True, tile_lanes: int = TILE_LANES) -> RunResult:
+        honour_partial: bool = True, tile_lanes: int = TILE_LANES,
+        derivatives: str = "coarse") -> RunResult:
     """Run ``program`` for every lane.
 
     ``inputs`` maps varying names to ``(width, lanes)`` arrays (``(lanes,)`` for scalars) in quad
@@ -752,8 +779,11 @@ def run(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Mapping
     width)``; matrices column by column); ``samplers`` maps names to ``sampler.Texture``.
     ``covered`` (bool, per lane) marks real pixels: the others are helper lanes that only feed
     derivatives.  ``precision`` is a mode of ``precision.py``; ``limits`` defaults to the
-    program's profile's (``Limits.for_profile``).
+    program's profile's (``Limits.for_profile``).  ``derivatives`` ('coarse' | 'fine') is how
+    ``dsx`` / ``dsy`` differentiate (implicit texture LOD is always coarse, one per quad).
     """
+    if derivatives not in ("coarse", "fine"):
+        raise SmcheckError.at(None, f"derivatives must be 'coarse' or 'fine', not {derivatives!r}")
     mode = precision_mode(precision, honour_partial)
     limits = limits or Limits.for_profile(program.profile)
     quad = 4 if quad_layout else 1
@@ -763,7 +793,7 @@ def run(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Mapping
         raise SmcheckError.at(None, f"{n} lanes is not a whole number of 2x2 quads")
     covered = np.ones(n, bool) if covered is None else np.asarray(covered, bool).reshape(n)
     compiler = _Compiler(program, mode, quad, limits, _prepare_uniforms(program, uniforms, mode),
-                         samplers)
+                         samplers, derivatives)
     main = compiler.block(program.body)
     result = _empty_result(program, n, mode, covered, limits)
     tile_lanes = max(quad, tile_lanes - tile_lanes % quad)
@@ -772,19 +802,37 @@ def run(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Mapping
         tile = _make_tile(result, data, compiler.local_ids.values(), start, stop, mode.dtype)
         _run_tile(main, tile, covered[start:stop], quad)
     result.limit_hit[result.executed > limits.max_executed] |= LIMIT_EXECUTED
+    _silence_helpers(result)
     return result
 
 
 def _run_tile(main, tile: _Tile, covered: np.ndarray, quad: int) -> None:
+    """Run the quads of the tile that have a covered lane.  Their helper lanes run as real lanes
+    (their own control flow, locals and loop exits, as on a GPU, so derivatives see the values a
+    GPU would); :func:`_silence_helpers` drops what they wrote afterwards."""
     root = _Frame(tile, None, None, tile.n)
     ctx = _Ctx(root, None, tile.n)
-    count = int(np.count_nonzero(covered))
+    running = np.repeat(covered.reshape(-1, quad).any(axis=1), quad) if quad > 1 else covered
+    count = int(np.count_nonzero(running))
     if count == 0:
         return
     if count != tile.n:
-        ctx = _narrow(ctx, covered, count, quad)
+        ctx = _narrow(ctx, running, count, quad)
     main(ctx)
     ctx.flush()
+
+
+def _silence_helpers(result: RunResult) -> None:
+    """Helper lanes write no outputs and count nothing: reset what they produced."""
+    helpers = ~result.covered
+    if not helpers.any():
+        return
+    for values in result.colors.values():
+        values[:, helpers] = 0
+    if result.depth is not None:
+        result.depth[helpers] = 0
+    for per_lane in (result.discarded, result.executed, result.texture_reads, result.limit_hit):
+        per_lane[helpers] = 0
 
 
 def _prepare_inputs(program, inputs, mode) -> dict[str, np.ndarray]:

@@ -17,8 +17,12 @@ returns ``(4, lanes)`` RGBA.  The rules follow the OpenGL 4.5 core specification
   magnification, which for trilinear is the same LINEAR fetch of level 0;
 * cube maps: face chosen by the major axis per Table 8.19 (ties go to x, then y), derivatives
   of the face coordinates by the quotient rule;
-* RGBA8 texels read as ``byte / 255`` in float32; fewer than 4 channels expand as GL's
-  R, RG, RGB formats do (missing colour = 0, missing alpha = 1).
+* RGBA8 texels read as ``byte * float32(1/255)``, the way llvmpipe converts unorm8 (it differs
+  from ``byte / 255`` by one ulp for 126 of the 256 bytes); fewer than 4 channels expand as GL's
+  R, RG, RGB formats do (missing colour = 0, missing alpha = 1);
+* ``lod_model='llvmpipe'`` replaces ``log2(rho)`` by llvmpipe's ``0.5 * fast_log2(rho²)``, where
+  ``fast_log2(2^e · m) = e + m - 1`` for m in [1, 2): a piecewise-linear log2 that is up to 0.043
+  below the exact LOD (measured: it matches llvmpipe's implicit LOD to 1e-5; docs/equivalence.md).
 
 Speed: bilinear fetches in 2D and cube textures read one row of a *footprint table* that holds
 each texel's wrapped 2x2 neighbourhood (16 floats, one cache line), so a bilinear sample is one
@@ -44,6 +48,8 @@ WRAPS = ("repeat", "clamp", "mirror")
 FOOTPRINT_BUDGET_BYTES = 256 * 2**20  # above this, bilinear falls back to four gathers
 
 _F32 = np.float32
+UNORM8_SCALE = _F32(1.0 / 255.0)  # float32(1/255): byte * this is how llvmpipe reads unorm8
+LOD_MODELS = ("exact", "llvmpipe")
 
 
 # ---------------------------------------------------------------- wrap modes (float texel indices)
@@ -90,7 +96,7 @@ def _footprint_texels(wrap: str, size: int) -> tuple[np.ndarray, np.ndarray]:
 def _texels_as_rgba32f(level: np.ndarray, where: str) -> np.ndarray:
     arr = np.asarray(level)
     if arr.dtype == np.uint8:
-        data = arr.astype(_F32) / _F32(255)
+        data = arr.astype(_F32) * UNORM8_SCALE  # llvmpipe's conversion, not byte / 255
     elif np.issubdtype(arr.dtype, np.floating):
         data = arr.astype(_F32)
     else:
@@ -114,14 +120,14 @@ class Texture:
     """
 
     def __init__(self, levels: Sequence[np.ndarray], dim: str = "2d",
-                 filter: str = "trilinear", wrap: str = "repeat"):
+                 filter: str = "trilinear", wrap: str = "repeat", lod_model: str = "exact"):
         for name, value, allowed in (("dim", dim, DIMS), ("filter", filter, FILTERS),
-                                     ("wrap", wrap, WRAPS)):
+                                     ("wrap", wrap, WRAPS), ("lod_model", lod_model, LOD_MODELS)):
             if value not in allowed:
                 raise SmcheckError.at(None, f"texture {name} {value!r} is not one of {allowed}")
         if len(levels) == 0:
             raise SmcheckError.at(None, "a texture needs at least one level")
-        self.dim, self.filter = dim, filter
+        self.dim, self.filter, self.lod_model = dim, filter, lod_model
         self.wrap = "clamp" if dim == "cube" else wrap
         self.mipmapped = filter == "trilinear"
         used = list(levels) if self.mipmapped else [levels[0]]
@@ -206,12 +212,14 @@ class Texture:
         ddx = np.asarray(ddx)
         ddy = np.asarray(ddy)
 
-        def length(d):
-            return np.sqrt(sum((d[k] * scale[k]) ** 2 for k in range(ncomp)))
+        def squared_length(d):
+            return sum((d[k] * scale[k]) ** 2 for k in range(ncomp))
 
-        rho = np.maximum(length(ddx), length(ddy))
+        rho2 = np.maximum(squared_length(ddx), squared_length(ddy))
+        if self.lod_model == "llvmpipe":
+            return 0.5 * fast_log2(rho2)
         with np.errstate(divide="ignore"):
-            return np.log2(rho)
+            return np.log2(np.sqrt(rho2))
 
     # ------------------------------------------------------------ internals
     def _lambda(self, coords, ddx, ddy, lod, bias, n, dt):
@@ -352,6 +360,19 @@ class Texture:
 
         near, far = plane(z0), plane(z1)
         return near + az * (far - near)
+
+
+def fast_log2(x):
+    """llvmpipe's piecewise-linear log2: ``e + m - 1`` for ``x = 2^e · m``, m in [1, 2).
+
+        >>> fast_log2(np.array([1.0, 1.5, 2.0, 8.0], np.float32)).tolist()
+        [0.0, 0.5, 1.0, 3.0]
+    """
+    x = np.asarray(x)
+    mantissa, exponent = np.frexp(x)  # x = mantissa * 2**exponent, mantissa in [0.5, 1)
+    result = (exponent - 1) + (2 * mantissa - 1)
+    result = np.where(x > 0, result, -np.inf)
+    return result.astype(x.dtype if x.dtype in (np.float32, np.float64) else _F32, copy=False)
 
 
 def _cube_face(direction, ddx, ddy):

@@ -53,3 +53,28 @@ def golden(request: pytest.FixtureRequest) -> Callable[[str, str], None]:
             pytest.fail("output differs from the golden file (pytest --update-golden rewrites it):\n" + "".join(diff))
 
     return check
+
+
+@pytest.fixture
+def golden_array(request: pytest.FixtureRequest) -> Callable[..., None]:
+    """Check a float image against ``tests/golden/<path>`` (.npy) within ``atol``; NaN must match NaN.
+    ``pytest --update-golden`` rewrites the file instead."""
+    import numpy as np
+
+    update = request.config.getoption("--update-golden")
+
+    def check(path: str, image, atol: float) -> None:
+        target = GOLDEN_DIR / path
+        if update:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            np.save(target, np.asarray(image, np.float32))
+            return
+        if not target.exists():
+            pytest.fail(f"golden file tests/golden/{path} does not exist; run pytest --update-golden to create it")
+        expected = np.load(target)
+        assert expected.shape == image.shape, f"golden/{path}: shape {image.shape} != {expected.shape}"
+        assert (np.isnan(expected) == np.isnan(image)).all(), f"golden/{path}: coverage differs"
+        worst = float(np.nanmax(np.abs(expected - image))) if (~np.isnan(image)).any() else 0.0
+        assert worst <= atol, f"golden/{path}: max difference {worst:.3g} > {atol} (pytest --update-golden rewrites it)"
+
+    return check

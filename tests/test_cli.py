@@ -1,0 +1,136 @@
+"""smcheck run / render / compare / demo end to end, and every error path's message and exit code."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from smcheck.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENES = ROOT / "shaders" / "scenes"
+
+
+@pytest.fixture
+def scene32(tmp_path):
+    """normal_map.toml at 32x32, written next to a copy of its shader path (shipped name)."""
+    text = (SCENES / "normal_map.toml").read_text().replace("resolution = [512, 512]", "resolution = [32, 32]")
+    path = tmp_path / "nm.toml"
+    path.write_text(text)
+    return path
+
+
+def smcheck(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    assert "Traceback" not in err
+    return code, out, err
+
+
+def test_run_writes_png_npy_and_heatmap(tmp_path, scene32, capsys):
+    png, npy, heat = tmp_path / "o.png", tmp_path / "o.npy", tmp_path / "h.png"
+    code, out, _ = smcheck(capsys, "run", scene32, "-o", png, "--npy", npy, "--heatmap", heat)
+    assert code == 0 and "ps_2_0" in out and "fp24" in out
+    image = np.load(npy)
+    assert image.shape == (32, 32, 4) and image.dtype == np.float32 and np.isnan(image).any()
+    assert Image.open(png).size == (32, 32) and Image.open(heat).size == (64, 32)
+    assert not list(tmp_path.glob(".*"))  # no temporary files left
+
+
+def test_run_profile_and_precision_options(scene32, capsys):
+    code, out, _ = smcheck(capsys, "run", scene32, "--profile", "ps_3_0", "--precision", "fp16")
+    assert code == 0 and "ps_3_0 (option), fp16" in out
+
+
+@pytest.mark.gpu
+def test_render_and_compare_with_npy(tmp_path, scene32, capsys):
+    npy = tmp_path / "gpu.npy"
+    code, out, _ = smcheck(capsys, "render", scene32, "--npy", npy, "--time")
+    assert code == 0 and "llvmpipe" in out and "wall" in out
+    diff = tmp_path / "d.png"
+    code, out, _ = smcheck(capsys, "compare", f"run:{scene32}", npy, "--format", "json", "--diff", diff, "--tolerance", "0.01")
+    report = json.loads(out)
+    assert code == 0 and report["pixels"] > 300 and report["max_abs"] < 0.01 and diff.exists()
+    assert set(report) >= {"pixels", "max_abs", "rmse", "psnr_db", "frac_over_1_255", "worst"}
+
+
+@pytest.mark.gpu
+def test_compare_tolerance_and_shader_override(scene32, capsys):
+    same = ROOT / "shaders/ps20/normal_map.frag"
+    code, out, _ = smcheck(capsys, "compare", f"render:{scene32}", f"render:{scene32}@{same}", "--tolerance", "0")
+    assert code == 0 and "max_abs 0 " in out
+    code, out, err = smcheck(capsys, "compare", f"run:{scene32}", f"render:{scene32}", "--tolerance", "0")
+    assert code == 1 and "exceeds --tolerance 0" in err  # fp24 vs the GPU's fp32: not bit-equal
+
+
+def test_compare_identical_npy_text_report(tmp_path, capsys):
+    image = np.random.default_rng(1).random((8, 8, 4)).astype(np.float32)
+    a, b = tmp_path / "a.npy", tmp_path / "b.npy"
+    np.save(a, image)
+    image[2, 3, 1] += 0.5
+    np.save(b, image)
+    code, out, _ = smcheck(capsys, "compare", a, b)
+    assert code == 0 and "64 pixels" in out and "row 2 col 3" in out
+    code, _, err = smcheck(capsys, "compare", a, b, "--tolerance", "0.1")
+    assert code == 1 and "exceeds --tolerance" in err
+
+
+def test_demo_writes_four_labelled_panels(tmp_path, capsys):
+    out_png = tmp_path / "fig.png"
+    code, _, _ = smcheck(capsys, "demo", "-o", out_png, "--size", "32")
+    figure = np.asarray(Image.open(out_png))
+    assert code == 0 and figure.shape[1] == 4 * 32 and figure.shape[0] > 32
+    panels = figure[-32:].reshape(32, 4, 32, -1)
+    assert len({panels[:, k].tobytes() for k in range(4)}) == 4  # four different pictures
+
+
+@pytest.mark.parametrize("argv, code, message", [
+    (["run", "missing.toml"], 1, "smcheck: error: missing.toml: no such scene file"),
+    (["run", "{scene}", "--precision", "fp8"], 2, "smcheck: error: argument --precision: invalid choice: 'fp8'"),
+    (["run", "{scene}", "--profile", "ps_9_9"], 2, "invalid choice: 'ps_9_9'"),
+    (["run", "{scene}", "-o", "{tmp}/no/such/dir/x.png"], 1, "does not exist"),
+    (["compare", "{tmp}/bad.npy", "{tmp}/bad.npy"], 1, "not a readable .npy file"),
+    (["compare", "{tmp}/wrong_shape.npy", "{tmp}/wrong_shape.npy"], 1, "expected a float (height, width, 4) image"),
+    (["compare", "{tmp}/nothing.npy", "{tmp}/nothing.npy"], 1, "no such file"),
+    (["compare", "{tmp}/a8.npy", "{tmp}/a4.npy"], 1, "image sizes differ"),
+    (["run", "{tmp}/bad_key.toml"], 1, "bad_key.toml:2:1: error: unknown key 'resolutoin'"),
+    (["run", "{tmp}/bad_uniform.toml"], 1, "error: uniforms.nosuch: normal_map.frag has no uniform 'nosuch'"),
+    (["render", "{tmp}/bad_key.toml"], 1, "unknown key 'resolutoin'"),
+    (["compare", "run:{scene}@{tmp}/missing.frag", "{tmp}/a4.npy"], 1, "no such shader file"),
+    (["demo", "--size", "3"], 1, "outside 16..2048"),
+    (["compare", "{tmp}/a4.npy", "{tmp}/a4.npy", "--tolerance", "-1"], 2, "expected a number >= 0"),
+])
+def test_error_paths(tmp_path, scene32, capsys, argv, code, message):
+    (tmp_path / "bad.npy").write_bytes(b"junk")
+    np.save(tmp_path / "wrong_shape.npy", np.zeros((4, 4, 7), np.float32))
+    np.save(tmp_path / "a8.npy", np.zeros((8, 8, 4), np.float32))
+    np.save(tmp_path / "a4.npy", np.zeros((4, 4, 4), np.float32))
+    (tmp_path / "bad_key.toml").write_text('shader = "ps20/normal_map.frag"\nresolutoin = [4, 4]\n')
+    (tmp_path / "bad_uniform.toml").write_text(scene32.read_text().replace("[uniforms]", "[uniforms]\nnosuch = 1.0"))
+    args = [a.format(scene=scene32, tmp=tmp_path) for a in argv]
+    got, _, err = smcheck(capsys, *args)
+    assert got == code, err
+    assert message in err
+
+
+def test_failed_run_keeps_the_users_file(tmp_path, capsys):
+    keep = tmp_path / "keep.png"
+    keep.write_bytes(b"precious")
+    (tmp_path / "bad.toml").write_text('shader = "ps20/normal_map.frag"\n[uniforms]\nnosuch = 1.0\n')
+    code, _, _ = smcheck(capsys, "run", tmp_path / "bad.toml", "-o", keep)
+    assert code == 1 and keep.read_bytes() == b"precious"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.toml", "keep.png"]
+
+
+def test_parse_and_budget_still_avoid_numpy():
+    import subprocess
+    import sys
+
+    code = ("import sys; from smcheck.cli import main; main(['parse', '-q', 'shaders/ps20/normal_map.frag']); "
+            "print('numpy' in sys.modules, 'moderngl' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True).stdout
+    assert out.strip().endswith("False False")
