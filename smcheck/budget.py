@@ -349,7 +349,8 @@ def check_scene(
     """
     from .frontend import load_shader
     from .scene import load_scene, validate_against_shader
-    from .specialise import removed_by_specialisation, scene_constants, scene_defines, shader_interface
+    from .frontend import shader_interface
+    from .specialise import removed_by_specialisation, scene_constants, scene_defines
 
     try:
         scene = load_scene(scene_path)

@@ -34,7 +34,7 @@ BACKGROUND = (24, 24, 28)
 def panel_scene(base: Scene, shader: Path, size: int) -> Scene:
     """``base`` with another shader, keeping only the uniforms and varyings that shader declares."""
     from .frontend import load_shader
-    from .runscene import shader_interface
+    from .frontend import shader_interface
 
     frontend = load_shader(shader)
     uniforms, varyings, _ = shader_interface(frontend.unit) if frontend.ok else ({}, {}, {})

@@ -69,3 +69,24 @@ def load_shader(path: str | Path, defines: Mapping[str, str] | None = None) -> F
         sink.error(None, f"{path}: cannot read shader: {reason}", code="E-io")
         return FrontendResult(str(path), {}, None, sink)
     return compile_source(text, str(path), defines)
+
+
+def shader_interface(unit) -> tuple[dict[str, str], dict[str, str], dict[str, str]]:
+    """(uniforms, varyings, samplers) of a typed TranslationUnit, name -> GLSL type string."""
+    from . import glsl_ast as A
+
+    uniforms: dict[str, str] = {}
+    varyings: dict[str, str] = {}
+    samplers: dict[str, str] = {}
+    for decl in unit.decls:
+        if not isinstance(decl, A.VarDecl):
+            continue
+        for declarator in decl.declarators:
+            sym = declarator.ref
+            if sym is None:
+                continue
+            if sym.kind == "uniform":
+                (samplers if sym.type.is_sampler else uniforms)[sym.name] = str(sym.type)
+            elif sym.kind == "input":
+                varyings[sym.name] = str(sym.type)
+    return uniforms, varyings, samplers

@@ -32,6 +32,7 @@ import numpy as np
 
 from . import ir
 from .diagnostics import Diagnostic, DiagnosticSink, SmcheckError
+from .frontend import shader_interface
 from .scene import Scene
 
 PRECISIONS = ("fp32", "fp24", "fp16", "fp64")
@@ -68,27 +69,6 @@ class SceneRun:
 
 
 # ---------------------------------------------------------------- the shader's interface
-def shader_interface(unit) -> tuple[dict[str, str], dict[str, str], dict[str, str]]:
-    """(uniforms, varyings, samplers) of a typed TranslationUnit, name -> GLSL type string."""
-    from . import glsl_ast as A
-
-    uniforms: dict[str, str] = {}
-    varyings: dict[str, str] = {}
-    samplers: dict[str, str] = {}
-    for decl in unit.decls:
-        if not isinstance(decl, A.VarDecl):
-            continue
-        for declarator in decl.declarators:
-            sym = declarator.ref
-            if sym is None:
-                continue
-            if sym.kind == "uniform":
-                (samplers if sym.type.is_sampler else uniforms)[sym.name] = str(sym.type)
-            elif sym.kind == "input":
-                varyings[sym.name] = str(sym.type)
-    return uniforms, varyings, samplers
-
-
 def choose_profile(scene: Scene, shader_text: str, explicit: str | None) -> tuple[str, str]:
     """``(profile, reason)``: the explicit one, the scene's, else budget's rules."""
     from .budget import select_profile

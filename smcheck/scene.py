@@ -286,6 +286,10 @@ def _suggest(name: str, options) -> str:
     return f" (did you mean {close[0]!r}?)" if close else ""
 
 
+#: The procedural generators of textures.py (a test keeps the two lists equal); named here so
+#: that loading a scene does not import numpy.
+GENERATOR_NAMES = ("bricks", "bumps", "raised_text", "flat", "fur", "checker", "albedo_bricks", "albedo_wood", "albedo_fur")
+
 # Fixed-key tables: key -> checker.  "textures", "uniforms", "varyings", "defines" are open tables.
 TOP_KEYS: dict[str, Callable[[Any], Any] | None] = {
     "shader": _string,
@@ -303,7 +307,7 @@ CAMERA_KEYS = {"eye": _numbers(3), "target": _numbers(3), "up": _numbers(3), "fo
 QUAD_KEYS = {"size": _numbers(2), "uv_scale": _numbers(2)}
 LIGHT_KEYS = {"direction": _numbers(3)}
 TEXTURE_KEYS = {
-    "generator": None,  # checked against textures.GENERATOR_NAMES (imported lazily)
+    "generator": None,  # checked against GENERATOR_NAMES
     "path": _string,
     "size": _texture_size,
     "filter": _choice(FILTERS),
@@ -456,7 +460,7 @@ def _open_table(reader: _Reader, data: dict, name: str, check: Callable, identif
 
 
 def _textures(reader: _Reader, data: dict, base_dir: Path) -> dict[str, TextureSpec]:
-    from .textures import GENERATOR_NAMES, ImageError, load_image
+    from .images import ImageError, probe_image
 
     bump_default = data.get("uniforms", {}).get("bumpScale", DEFAULT_BUMP_SCALE) if isinstance(data.get("uniforms"), dict) else DEFAULT_BUMP_SCALE
     if not isinstance(bump_default, (int, float)) or isinstance(bump_default, bool):
@@ -479,7 +483,7 @@ def _textures(reader: _Reader, data: dict, base_dir: Path) -> dict[str, TextureS
         if path is not None:
             resolved = base_dir / path
             try:
-                load_image(resolved)
+                probe_image(resolved)
             except ImageError as exc:
                 reader.error(key + ("path",), f"textures.{name}.path: {path!r}: {exc}", "E-scene-file")
                 continue
@@ -564,10 +568,9 @@ def _resolve_uniforms(reader: _Reader, scene: Scene) -> Scene:
     sizes = {n: (t.size, t.size) for n, t in scene.textures.items() if t.generator}
     for name, spec in scene.textures.items():
         if spec.path is not None:
-            from .textures import load_image
+            from .images import probe_image
 
-            h, w = load_image(spec.path).shape[:2]
-            sizes[name] = (w, h)
+            sizes[name] = probe_image(spec.path)
     resolved = {}
     for name, value in scene.uniforms.items():
         if isinstance(value, str):

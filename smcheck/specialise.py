@@ -8,8 +8,6 @@ side lives in :mod:`smcheck.budget` (``check_scene``).
 
 * :func:`scene_constants` - the ``constants`` for ``compile_program``: the scene's uniforms, by name.
 * :func:`scene_defines` - the scene's ``[defines]`` with the command line's ``-D`` on top.
-* :func:`shader_interface` - a typed unit's uniforms, varyings and samplers (for
-  ``scene.validate_against_shader``), without importing numpy.
 * :func:`removed_by_specialisation` - the texture reads, samplers, loops, branches and source
   lines present in the generic program but not in the specialised one.
 
@@ -51,27 +49,6 @@ def scene_constants(scene) -> dict[str, Any]:
 def scene_defines(scene, cli_defines: Mapping[str, str] | None = None) -> dict[str, str]:
     """The scene's ``[defines]``, overridden by ``-D`` from the command line."""
     return {**scene.defines, **(cli_defines or {})}
-
-
-def shader_interface(unit) -> tuple[dict[str, str], dict[str, str], dict[str, str]]:
-    """``(uniforms, varyings, samplers)`` of a typed TranslationUnit, name -> GLSL type string."""
-    from . import glsl_ast as A
-
-    uniforms: dict[str, str] = {}
-    varyings: dict[str, str] = {}
-    samplers: dict[str, str] = {}
-    for decl in unit.decls:
-        if not isinstance(decl, A.VarDecl):
-            continue
-        for declarator in decl.declarators:
-            sym = declarator.ref
-            if sym is None:
-                continue
-            if sym.kind == "uniform":
-                (samplers if sym.type.is_sampler else uniforms)[sym.name] = str(sym.type)
-            elif sym.kind == "input":
-                varyings[sym.name] = str(sym.type)
-    return uniforms, varyings, samplers
 
 
 def format_value(value: Any) -> str:

@@ -30,6 +30,8 @@ from typing import Callable
 
 import numpy as np
 
+from .images import ImageError, read_rgba8  # noqa: F401  (ImageError is part of this API)
+
 Height = np.ndarray  # float64 (size, size) in [0, 1]
 
 
@@ -257,29 +259,9 @@ def generate(name: str, size: int, seed: int = 1, bump_scale: float = 0.05, text
 
 
 # ---------------------------------------------------------------- images
-class ImageError(ValueError):
-    """A texture file that cannot be used (the scene loader turns it into a located diagnostic)."""
-
-
 def load_image(path: str | Path) -> np.ndarray:
     """A PNG (or any Pillow format) as RGBA8, flipped so its top row is v = 1 (upright on the quad)."""
-    from PIL import Image, UnidentifiedImageError
-
-    try:
-        with Image.open(path) as image:
-            rgba = np.asarray(image.convert("RGBA"), np.uint8)
-    except FileNotFoundError:
-        raise ImageError("no such file") from None
-    except (UnidentifiedImageError, OSError, ValueError, SyntaxError) as exc:
-        raise ImageError(f"not a valid image: {exc}") from None
-    height, width = rgba.shape[:2]
-    if not (_is_power_of_two(width) and _is_power_of_two(height)):
-        raise ImageError(f"image is {width}×{height}; width and height must be powers of two")
-    return np.ascontiguousarray(np.flipud(rgba))
-
-
-def _is_power_of_two(n: int) -> bool:
-    return n > 0 and n & (n - 1) == 0
+    return np.ascontiguousarray(np.flipud(read_rgba8(path)))
 
 
 # ---------------------------------------------------------------- scene textures

@@ -225,7 +225,7 @@ def test_exit_code_follows_the_specialised_build(tmp_path):
 
 NO_NUMPY_CHECK = (
     "import sys, io\n"
-    "{stub}"
+    ""
     "from smcheck import budget\n"
     "text, rc = budget.cmd_budget_scene({path!r}, stderr=io.StringIO())\n"
     "budget.cmd_budget_scene({path!r}, fmt='json', stderr=io.StringIO())\n"
@@ -235,29 +235,7 @@ NO_NUMPY_CHECK = (
 )
 
 
-def test_scene_budget_imports_no_numpy_beyond_the_scene_loaders_texture_check(tmp_path):
-    """Everything on the --scene path but scene.py's generator-name / image check is numpy-free.
-
-    scene.py takes ``GENERATOR_NAMES`` from textures.py, which imports numpy at the top; that
-    import is stubbed here (with the real names), so this test watches budget.py, specialise.py,
-    the front end, the passes and the cost model.
-    """
-    from smcheck.textures import GENERATOR_NAMES
-
-    stub = ("import types\n"
-            "textures = types.ModuleType('smcheck.textures')\n"
-            f"textures.GENERATOR_NAMES = {tuple(GENERATOR_NAMES)!r}\n"
-            "textures.ImageError = type('ImageError', (ValueError,), {})\n"
-            "textures.load_image = None  # generator textures only\n"
-            "sys.modules['smcheck.textures'] = textures\n")
-    code = NO_NUMPY_CHECK.format(stub=stub, path=str(write_scene(tmp_path, ALL_OFF)))
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert done.returncode == 0, done.stderr
-
-
-@pytest.mark.xfail(strict=True, reason="scene.py imports smcheck.textures (numpy) to check generator names; "
-                   "see docs/specialisation.md, 'Known gaps'")
 def test_scene_budget_does_not_import_numpy(tmp_path):
-    code = NO_NUMPY_CHECK.format(stub="", path=str(write_scene(tmp_path, ALL_OFF)))
+    code = NO_NUMPY_CHECK.format(path=str(write_scene(tmp_path, ALL_OFF)))
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr

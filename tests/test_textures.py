@@ -112,3 +112,9 @@ def test_load_image_rejects_bad_files(tmp_path):
         T.load_image(tmp_path / "junk.png")
     with pytest.raises(T.ImageError, match="no such file"):
         T.load_image(tmp_path / "none.png")
+
+
+def test_scene_loader_knows_exactly_the_generators_this_module_has():
+    from smcheck.scene import GENERATOR_NAMES as SCENE_NAMES
+
+    assert sorted(SCENE_NAMES) == sorted(T.GENERATOR_NAMES)
