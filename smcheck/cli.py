@@ -28,7 +28,12 @@ class _Parser(argparse.ArgumentParser):
 
 
 def shipped_shader_dir() -> Path:
-    return Path(__file__).resolve().parent / "shaders"
+    """The shipped shaders, relative to the working directory when inside it (shorter reports)."""
+    shaders = Path(__file__).resolve().parent / "shaders"
+    try:
+        return shaders.relative_to(Path.cwd())
+    except ValueError:
+        return shaders
 
 
 def parse_defines(items: Sequence[str] | None) -> dict[str, str]:
@@ -88,6 +93,12 @@ def cmd_budget(args: argparse.Namespace) -> int:
     from . import budget
     from .diagnostics import format_diagnostic
 
+    if args.scene:
+        if args.paths:
+            raise UsageError("give shader paths or --scene, not both (a scene names its shader)")
+        text, code = budget.cmd_budget_scene(args.scene, args.profile, parse_defines(args.define), args.format)
+        (sys.stderr if code == EXIT_USAGE else sys.stdout).write(text)
+        return code
     files = expand_paths(args.paths or [str(shipped_shader_dir())])
     if not files:
         raise UsageError("no shader files found")
@@ -99,6 +110,36 @@ def cmd_budget(args: argparse.Namespace) -> int:
     render = budget.render_json if args.format == "json" else budget.render_text
     print(render(results))
     return EXIT_OK if all(r.fits for r in results) else EXIT_FAIL
+
+
+# ---------------------------------------------------------------- ir
+def cmd_ir(args: argparse.Namespace) -> int:
+    from . import budget
+    from .compile import format_ir
+    from .diagnostics import SmcheckError, format_diagnostic
+    from .frontend import load_shader
+
+    defines = parse_defines(args.define)
+    status = EXIT_OK
+    for path in expand_paths(args.files):
+        result = load_shader(path, defines)
+        if result.sink.items:
+            print(result.sink.format(result.sources), file=sys.stderr)
+        if not result.ok:
+            status = EXIT_FAIL
+            continue
+        text = result.sources.get(str(path), "")
+        profile, _ = budget.select_profile(path, text, args.profile)
+        try:
+            listing = format_ir(result, profile)
+        except SmcheckError as exc:
+            for diag in exc.diagnostics:
+                print(format_diagnostic(diag, result.sources), file=sys.stderr)
+            status = EXIT_FAIL
+            continue
+        print(f"// {path} ({profile})")
+        print(listing)
+    return status
 
 
 # ---------------------------------------------------------------- run / render / compare / demo
@@ -375,7 +416,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--profile", choices=PROFILE_CHOICES, help="profile for every shader (default: comment, folder, ps_3_0)")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
+    p.add_argument("--scene", metavar="SCENE", help="also count the shader specialised on the scene's uniforms")
     p.set_defaults(func=cmd_budget)
+
+    p = sub.add_parser("ir", help="print the IR after the profile's passes (the program that is counted and run)")
+    p.add_argument("files", nargs="+", metavar="FILE", help="shader files or folders")
+    p.add_argument("--profile", choices=PROFILE_CHOICES, help="profile (default: comment, folder, ps_3_0)")
+    p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
+    p.set_defaults(func=cmd_ir)
 
     p = sub.add_parser("run", help="run a scene's shader in the CPU interpreter with D3D9 semantics")
     p.add_argument("scene", metavar="SCENE", help="scene file (.toml)")
