@@ -44,8 +44,8 @@ def save_artifacts(name: str, a: np.ndarray, b: np.ndarray) -> Path:
 
 def over_lsb(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Pixels covered in both images with some channel more than 1/255 apart."""
-    with np.errstate(invalid="ignore"):
-        return np.nanmax(np.abs(a - b), axis=-1) > ONE_LSB * 1.0001
+    diff = np.abs(a - b)
+    return np.where(np.isnan(diff), 0.0, diff).max(axis=-1) > ONE_LSB * 1.0001
 
 
 def tie_sensitive(scene, **run_args) -> tuple[np.ndarray, tuple]:
