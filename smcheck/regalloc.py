@@ -46,6 +46,7 @@ class LiveRange:
     end: int
     width: int  # components live from start to end
     spill: int = 0  # further components written at start but dead right after (full texld writes)
+    anchored: bool = False  # must sit in .x, .xy, ...: a ps_2_x texld reads its coordinate unswizzled
 
 
 @dataclass
@@ -59,6 +60,12 @@ def allocate(program: ir.Program, texture_write_full: bool = False) -> Allocatio
     """Count the vec4 temp registers ``program`` needs (see the module docstring)."""
     ranges = live_ranges(program, texture_write_full)
     return pack(ranges)
+
+
+def _texture_coordinates(program: ir.Program) -> set[ir.Value]:
+    """Values read as the coordinate of a texture fetch (ps_2_x: ``texld r1, r0`` takes no swizzle)."""
+    return {inst.args[0].ref for inst in ir.instructions(program.body)
+            if inst.op in TEXTURE_OPS and inst.args and isinstance(inst.args[0].ref, ir.Value)}
 
 
 # ---------------------------------------------------------------- liveness
@@ -78,6 +85,10 @@ def live_ranges(program: ir.Program, texture_write_full: bool = False) -> list[L
     _number_block(program.body, numbering, ())
     ranges = [_value_range(v, numbering, texture_write_full) for v in numbering.defs]
     ranges = [r for r in ranges if r is not None]
+    if texture_write_full:  # the same profiles (ps_2_x) allow no swizzle on a texld coordinate
+        coordinates = _texture_coordinates(program)
+        for rng in ranges:
+            rng.anchored = rng.owner in coordinates
     for local in numbering.local_access:
         ranges.extend(_local_ranges(local, numbering))
     return ranges
@@ -174,21 +185,25 @@ def pack(ranges: list[LiveRange]) -> Allocation:
     placement = {}
     for rng in sorted(ranges, key=lambda r: (r.start, -(r.width + r.spill))):
         need = min(4, rng.width + rng.spill)
-        reg = _best_register(free_at, rng.start, need)
+        reg = _best_register(free_at, rng.start, need, rng.anchored)
         if reg is None:
             free_at.append([0, 0, 0, 0])
             reg = len(free_at) - 1
         comps = [c for c in range(4) if free_at[reg][c] <= rng.start][:need]
+        if rng.anchored:
+            comps = list(range(need))
         for i, comp in enumerate(comps):
             free_at[reg][comp] = rng.end if i < rng.width else rng.start + 1
         placement[rng.owner] = (reg, tuple(comps[: rng.width]))
     return Allocation(len(free_at), placement, ranges)
 
 
-def _best_register(free_at: list[list[int]], start: int, need: int) -> int | None:
+def _best_register(free_at: list[list[int]], start: int, need: int, anchored: bool = False) -> int | None:
     best, best_free = None, 5
     for reg, comps in enumerate(free_at):
         free = sum(1 for t in comps if t <= start)
+        if anchored and any(t > start for t in comps[:need]):
+            continue
         if need <= free < best_free:
             best, best_free = reg, free
     return best

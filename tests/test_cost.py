@@ -395,6 +395,22 @@ def test_ps_2_0_texture_results_take_a_whole_register_at_the_fetch():
     assert allocate(b2.program, texture_write_full=True).registers == 2
 
 
+def test_ps_2_0_texture_coordinates_sit_at_x_of_their_own_register():
+    """texld r1, r0 reads r0.xy unswizzled: two live 2-wide coordinates cannot share r0.xy / r0.zw."""
+    b = Builder()
+    uv = b.input("uv", 2)
+    coords = [b.emit("mul", uv, float(i + 2), width=2) for i in range(2)]
+    texels = [b.tex("s", c) for c in coords]
+    mixed = b.emit("add", coords[0], coords[1], width=2)  # both coordinates outlive their fetches
+    b.output(b.emit("add", mixed, b.emit("add", swz(texels[0], "xy"), swz(texels[1], "xy"), width=2), width=2))
+    free = allocate(b.program, texture_write_full=False)
+    anchored = allocate(b.program, texture_write_full=True)
+    assert free.placement[coords[0]][0] == free.placement[coords[1]][0]  # r0.xy and r0.zw
+    assert [anchored.placement[c][1] for c in coords] == [(0, 1), (0, 1)]
+    assert anchored.placement[coords[0]][0] != anchored.placement[coords[1]][0]
+    assert free.registers == 2 and anchored.registers == 4  # + two whole texld destinations
+
+
 def _counts_of(source, profile):
     from smcheck.compile import compile_program
     from smcheck.frontend import compile_source

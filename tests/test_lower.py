@@ -106,6 +106,17 @@ def test_matrix_times_vector_uses_column_registers():
     assert out[:3] == pytest.approx([1 + 14, 2 + 16, 3 + 18])
 
 
+def test_transposed_uniform_matrix_and_literal_matrix_become_one_dot_per_row():
+    m = [1, 2, 3, 4, 5, 6, 7, 8, 9]  # column-major: columns (1,2,3), (4,5,6), (7,8,9)
+    decls = "uniform mat3 m; varying vec3 v;"
+    body = ("mat3 t = mat3(m[0][0], m[1][0], m[2][0], m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2]);"
+            "gl_FragColor = vec4(t * v, (mat2(0.8, -0.6, 0.6, 0.8) * v.xy).x);")
+    program = build(body, decls)
+    assert ops_of(program).count("dp3") == 3 and ops_of(program).count("dp2add") == 1
+    out = run_ir(program, {"v": [1, 0, 2]}, {"m": m})["color0"]
+    assert out == pytest.approx([1 + 6, 4 + 12, 7 + 18, 0.8 * 1 + 0.6 * 0])
+
+
 def test_uniform_array_with_constant_index():
     program = build("gl_FragColor = a[2];", "uniform vec4 a[3];")
     assert program.uniforms["a"].registers == 3

@@ -6,8 +6,9 @@ from smcheck import ir
 from smcheck.diagnostics import SmcheckError
 from smcheck.ir import Block, Break, If, Inst, Local, Loop, Src, Value, const
 from smcheck.ircheck import IRError, check_program
-from smcheck.passes import (context_for, copyprop, cse, dce, fold, ifconvert, madfuse, mem2reg, modifiers,
-                            pipeline_for, run_pipeline, selects, specialise, unroll)
+from smcheck.passes import (context_for, copyprop, cse, dce, dotrows, fold, ifconvert, madfuse, mem2reg, modifiers,
+                            pipeline_for, run_pipeline, schedule, selects, specialise, unroll)
+from smcheck.regalloc import allocate
 
 
 class Builder:
@@ -427,6 +428,7 @@ def test_ircheck_names_the_pass_and_the_problem():
 
 def test_pipelines_per_profile():
     assert unroll in pipeline_for("ps_2_0") and unroll in pipeline_for("ps_3_0")
+    assert schedule in pipeline_for("ps_2_0") and schedule not in pipeline_for("ps_3_0")
     assert pipeline_for("ps_2_b") == pipeline_for("ps_2_0")
     with pytest.raises(ValueError):
         pipeline_for("ps_1_4")
@@ -459,3 +461,98 @@ def test_ps30_unrolls_only_short_loops_that_index_an_array(trips, indexed, unrol
     b = _counted_loop(trips, indexed)
     unroll.run(b.program, context_for("ps_3_0"))
     assert any(isinstance(item, Loop) for item in b.program.body.items) is not unrolled
+
+
+# ---------------------------------------------------------------- schedule
+def _march(steps):
+    """An unrolled march: uv -= d; h = cmp(texld(uv).w - k, 0, h), the shape of the ps20 fallbacks."""
+    b = Builder()
+    uv, d = b.input("uv", 2), b.uniform("d", 2)
+    b.program.samplers["s"] = ir.SamplerInfo("s", "2d")
+    hit = const(1.0)
+    fetches = []
+    for k in range(steps):
+        t = b.op("texld", uv, width=4, sampler="s", dim="2d")
+        fetches.append(t.ref)
+        hit = b.op("cmp", b.op("add", Src(t.ref, (3,)), const(-k / steps)), const(0.0), hit)
+        uv = b.op("add", uv, Src(d.ref, neg=True))
+    b.output(b.op("mul", hit, const(0.5)))
+    return b, fetches
+
+
+def _positions(program):
+    return {id(i.result): n for n, i in enumerate(insts(program)) if i.result is not None}
+
+
+def test_schedule_hoists_every_march_fetch_with_its_coordinate_code():
+    b, fetches = _march(4)
+    assert run(schedule, b.program)
+    order = ops(b.program)
+    first_cmp = order.index("cmp")
+    assert order.count("texld") == 4 and order.index("texld") < first_cmp
+    assert all(op != "texld" for op in order[first_cmp:])  # all four fetched before any compare
+    pos = _positions(b.program)
+    assert [pos[id(f)] for f in fetches] == sorted(pos[id(f)] for f in fetches)  # program order kept
+
+
+def test_schedule_puts_a_0th_order_fetch_before_the_code_of_a_dependent_one():
+    b = Builder()
+    uv, e = b.input("uv", 2), b.input("e", 3)
+    b.program.samplers["s"] = ir.SamplerInfo("s", "2d")
+    n = b.op("nrm", e)
+    height = b.op("texld", uv, width=4, sampler="s", dim="2d")
+    offset = b.op("mad", Src(n.ref, (0, 1)), Src(height.ref, (3, 3)), uv)
+    b.output(b.op("texld", offset, width=4, sampler="s", dim="2d"))
+    run(schedule, b.program)
+    assert ops(b.program)[:3] == ["input", "texld", "input"] and ops(b.program)[3] == "nrm"
+
+
+def test_schedule_stops_hoisting_one_register_short_of_the_temp_limit():
+    b, fetches = _march(14)
+    assert allocate(b.program, texture_write_full=True).registers < 11  # source order: a few
+    run(schedule, b.program)
+    temps = allocate(b.program, texture_write_full=True).registers
+    assert temps == 12 - schedule.HOIST_RESERVE
+    order = ops(b.program)
+    assert order.index("cmp") < max(i for i, op in enumerate(order) if op == "texld")  # some stayed
+
+
+def test_schedule_moves_outputs_up_and_leaves_ps_3_0_alone():
+    b = Builder()
+    uv = b.input("uv", 2)
+    b.program.samplers["s"] = ir.SamplerInfo("s", "2d")
+    texel = b.op("texld", uv, width=4, sampler="s", dim="2d")
+    b.output(b.op("mul", uv, const(2.0)), "color1")
+    b.output(texel, "color0")
+    before = ops(b.program)
+    assert not run(schedule, b.program, "ps_3_0") and ops(b.program) == before
+    assert run(schedule, b.program)
+    assert ops(b.program) == ["input", "texld", "output", "mul", "output"]
+
+
+# ---------------------------------------------------------------- dotrows
+def _gathered_chain(reuse_partial_sum):
+    b = Builder()
+    rows = [b.uniform(f"r{j}", 3) for j in range(3)]
+    v = b.input("v", 3)
+    cols = [b.op("vec", *(Src(r.ref, (k,)) for r in rows), width=3) for k in range(3)]
+    acc = b.op("mul", cols[0], Src(v.ref, (0,)))
+    first = acc
+    for k in (1, 2):
+        acc = b.op("mad", cols[k], Src(v.ref, (k,)), acc)
+    b.output(b.op("add", acc, first) if reuse_partial_sum else acc)
+    return b
+
+
+def test_dotrows_turns_a_gathered_column_chain_into_dots_of_the_rows():
+    b = _gathered_chain(False)
+    assert run(dotrows, b.program)
+    run(dce, b.program)
+    dots = [i for i in insts(b.program) if i.op == "dp3"]
+    assert [d.args[0].ref.id for d in dots] == [i.result.id for i in insts(b.program) if i.op == "uniform"]
+    assert all(d.args[1].swizzle is None for d in dots) and ops(b.program).count("vec") == 1
+
+
+def test_dotrows_keeps_a_chain_whose_partial_sum_is_read_elsewhere():
+    b = _gathered_chain(True)
+    assert not run(dotrows, b.program)

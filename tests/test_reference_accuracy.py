@@ -10,8 +10,9 @@ reference.  The targets (docs/cost-model.md, "Calibration targets"):
 * the verdict: fxc refused <=> smcheck does not fit, for every shader and profile;
 * the dependent-read order where fxc makes it observable: the X5426 refusals have order > 3, and
   every shader fxc accepts for ps_2_0 has order <= 3;
-* ps_2_0 temps within ``TEMP_TOLERANCE`` of fxc's: the 12-temp limit decides fits, and smcheck
-  allocates in source order while fxc reschedules (docs/cost-model.md, "Registers").
+* ps_2_0 temps within ``TEMP_TOLERANCE`` of fxc's: the 12-temp limit decides fits.  The
+  ``schedule`` pass puts ps_2_x code in fxc's texture-first order before registers are counted,
+  but the packing is still a model of fxc's allocator (docs/cost-model.md, "Registers").
 
 ``KNOWN_GAPS`` lists the few (shader, profile, check) cases that are off for a reason the model
 does not cover yet, each with that reason; they are still printed, and must stay within a loose
@@ -39,8 +40,12 @@ TEMP_TOLERANCE = 2  # registers; see the module docstring
 KNOWN_GAP_FRACTION = 0.55  # the bound a listed known total gap must still stay within
 
 _VECTORISE = "fxc packs independent scalar/vec2 work into one vec4 instruction; the IR does not"
-_HOIST = ("fxc hoists every texld of an unrolled march to the top (one dependent phase), so all "
-          "results are live at once; regalloc follows source order")
+_ELSE_IF = ("if/else-if chain: ifconvert re-selects on conditions an outer select already decided "
+            "(3 add + 6 cmp where fxc has 1 vec3 add + 3 cmp), and fxc folds the later "
+            "floor(level * 4 + 0.5) into the selected literals")
+_DYNAMIC_WHILE = ("computed loop bound (int(mix(...))): fxc runs rep 255 with a float counter (init mov, "
+                  "mov + break_ge + add per trip), writes the second exit as if_ge/break/endif rather "
+                  "than break_comp, and adds movs for loop-carried values; cost.py charges a plain rep")
 #: (shader name as in refcompile.json, profile, check) -> why smcheck is off there
 KNOWN_GAPS: dict[tuple[str, str, str], str] = {
     ("corpus.v130_toon_switch", "ps_2_0", "verdict"): "switch is not supported (tests/corpus/unsupported)",
@@ -48,21 +53,18 @@ KNOWN_GAPS: dict[tuple[str, str, str], str] = {
     ("corpus.v330_forward_lights", "ps_3_0", "verdict"): "dynamic indexing of a uniform struct array",
     ("corpus.es100_fog", "ps_2_0", "total"): "lrp's result and the texel .w need a mov (vec of two registers)",
     ("corpus.es100_fog", "ps_3_0", "total"): "same; plus the output mov of each piece",
-    ("corpus.es100_toon", "ps_2_0", "total"): "floor/quantise: fxc shares one frc over a vec4",
-    ("corpus.es100_toon", "ps_3_0", "total"): "floor/quantise: fxc shares one frc over a vec4",
-    ("corpus.v110_matrix_ops", "ps_2_0", "total"): _VECTORISE + " (mat * vec as dp3/dp4 per row)",
-    ("corpus.v110_matrix_ops", "ps_3_0", "total"): _VECTORISE + " (mat * vec as dp3/dp4 per row)",
+    ("corpus.es100_toon", "ps_2_0", "total"): _ELSE_IF,
+    ("corpus.es100_toon", "ps_3_0", "total"): _ELSE_IF,
+    ("corpus.v110_matrix_ops", "ps_2_0", "total"): (
+        "fxc builds vec4(texCoord, 0, 1) in a temp (2 movs) for two dp4 where smcheck's column chain "
+        "needs 3 instructions, and spends a mov gathering the lrp's .z beside the dp2add results"),
     ("corpus.v120_const_arrays_kernel", "ps_2_0", "total"): _VECTORISE + " (both tap offsets in one mad)",
     ("corpus.v120_const_arrays_kernel", "ps_3_0", "total"): _VECTORISE + " (both tap offsets in one mad)",
     ("corpus.v120_long_alu_chain", "ps_2_0", "total"): _VECTORISE,
     ("corpus.v120_long_alu_chain", "ps_3_0", "total"): _VECTORISE,
-    ("corpus.v130_pom_grad", "ps_3_0", "total"): "while-loop with a uniform bound: fxc's loop body differs",
-    ("corpus.v130_steep_textureLod", "ps_3_0", "total"): "while-loop with a uniform bound: fxc's loop body differs",
+    ("corpus.v130_pom_grad", "ps_3_0", "total"): _DYNAMIC_WHILE,
+    ("corpus.v130_steep_textureLod", "ps_3_0", "total"): _DYNAMIC_WHILE,
     ("corpus.v330_pom_soft_shadow", "ps_3_0", "total"): "fxc merges the selects of two const arrays into one",
-    ("ps20.steep_parallax_fallback", "ps_2_0", "temps"): _HOIST,
-    ("corpus.es100_steep_unrolled", "ps_2_0", "temps"): _HOIST,
-    ("corpus.v120_ps20_steep_macro", "ps_2_0", "temps"): _HOIST,
-    ("corpus.v110_noise3d", "ps_2_0", "temps"): _HOIST,
 }
 
 

@@ -18,8 +18,8 @@ from __future__ import annotations
 from typing import Callable
 
 from .. import ir
-from . import (copyprop, cse, dce, fold, ifconvert, madfuse, mem2reg, modifiers, selects, specialise,
-               unroll)
+from . import (copyprop, cse, dce, dotrows, fold, ifconvert, madfuse, mem2reg, modifiers, schedule, selects,
+               specialise, unroll)
 from .util import PassContext
 
 Pass = Callable[[ir.Program, PassContext], bool]
@@ -43,7 +43,9 @@ def pipeline_for(profile: str) -> list:
     if profile not in PROFILES:
         raise ValueError(f"unknown profile {profile!r}")
     stages: list = [specialise, CLEANUP, unroll, CLEANUP]  # ps_3_0: only loops that index arrays
-    stages += [ifconvert, CLEANUP, selects, madfuse, modifiers, CLEANUP]
+    stages += [ifconvert, CLEANUP, dotrows, selects, madfuse, modifiers, CLEANUP]
+    if profile not in FLOW_CONTROL_PROFILES:
+        stages.append(schedule)  # last: the order registers are counted in
     return stages
 
 
