@@ -399,6 +399,12 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 
 # ---------------------------------------------------------------- wiring
+def cmd_stress(args: argparse.Namespace) -> int:
+    from . import stress
+
+    return stress.main(args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="smcheck", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
@@ -418,6 +424,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
     p.add_argument("--scene", metavar="SCENE", help="also count the shader specialised on the scene's uniforms")
     p.set_defaults(func=cmd_budget)
+
+    p = sub.add_parser("stress", help="numerical stability stress suite (fp32/fp24/fp16 against fp64)")
+    _stress_arguments(p)
+    p.set_defaults(func=cmd_stress)
 
     p = sub.add_parser("ir", help="print the IR after the profile's passes (the program that is counted and run)")
     p.add_argument("files", nargs="+", metavar="FILE", help="shader files or folders")
@@ -470,6 +480,20 @@ def _user_error(exc: Exception) -> int | None:
         print(f"smcheck: error: {exc}", file=sys.stderr)
         return EXIT_FAIL
     return None
+
+
+def _stress_arguments(p: argparse.ArgumentParser) -> None:
+    # Family and mode names are checked by stress.main, so building this parser imports no numpy.
+    p.add_argument("--shader", action="append", metavar="NAME",
+                   help="only shaders whose name contains NAME (repeatable; default: every shipped shader)")
+    p.add_argument("--family", action="append", metavar="FAMILY",
+                   help="only these probe families: view light bump length degenerate uniform uv lod (repeatable)")
+    p.add_argument("--precision", action="append", metavar="MODE",
+                   help="only these modes: fp32 fp24 fp16 (repeatable; fp64 is the reference)")
+    p.add_argument("--quads", type=int, default=16, help="2x2 quads per probe (default 16)")
+    p.add_argument("--json", metavar="PATH", help="write the full report as JSON ('-' = stdout, no table)")
+    p.add_argument("--plots", metavar="DIR", help="write the docs/stability.md figures (PNG) into DIR")
+    p.add_argument("--all", action="store_true", help="list stable cases too")
 
 
 def main(argv: Sequence[str] | None = None) -> int:

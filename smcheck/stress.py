@@ -805,23 +805,16 @@ def _plot_uv_error(plt, results):
 
 
 # ================================================================ command line
-def add_arguments(p) -> None:
-    """The options of ``smcheck stress`` (the CLI wires the sub-command)."""
-    p.add_argument("--shader", action="append", metavar="NAME",
-                   help="only shaders whose name contains NAME (repeatable; default: every shipped shader)")
-    p.add_argument("--family", action="append", choices=FAMILIES, help="only these probe families (repeatable)")
-    p.add_argument("--precision", action="append", choices=MODES, help="only these modes (repeatable; fp64 is the reference)")
-    p.add_argument("--quads", type=int, default=DEFAULT_QUADS, help=f"2x2 quads per probe (default {DEFAULT_QUADS})")
-    p.add_argument("--json", metavar="PATH", help="write the full report as JSON ('-' = stdout, no table)")
-    p.add_argument("--plots", metavar="DIR", help="write the docs/stability.md figures (PNG) into DIR")
-    p.add_argument("--all", action="store_true", help="list stable cases too")
-
-
 def main(args) -> int:
     """Run the suite; 0 when every documented guarantee holds, 1 when one is broken, 2 on bad usage."""
     if args.quads < 1:
         print(f"smcheck: error: --quads {args.quads}: expected a whole number >= 1", file=sys.stderr)
         return 2
+    for option, given, known in (("--family", args.family, FAMILIES), ("--precision", args.precision, MODES)):
+        unknown = [name for name in given or () if name not in known]
+        if unknown:
+            print(f"smcheck: error: {option} {unknown[0]}: choose from {', '.join(known)}", file=sys.stderr)
+            return 2
     families = args.family or list(FAMILIES)
     modes = args.precision or list(MODES)
     to_stdout = args.json == "-"

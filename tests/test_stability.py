@@ -5,7 +5,6 @@ Probes of 16 quads (64 lanes) each, as ``smcheck stress`` runs them: the file ta
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 
@@ -126,9 +125,9 @@ def test_zero_vectors_follow_d3d_nrm(targets):
 
 
 def _cli(argv):
-    parser = argparse.ArgumentParser()
-    stress.add_arguments(parser)
-    return stress.main(parser.parse_args(argv))
+    from smcheck.cli import main
+
+    return main(["stress", *argv])
 
 
 def test_cli_writes_json_and_exit_codes(capsys):
@@ -137,3 +136,4 @@ def test_cli_writes_json_and_exit_codes(capsys):
     assert report["violations"] == [] and report["cases"]
     assert {c["case"] for c in report["cases"]} >= {"ambient=NaN", "lightColor=+Inf"}
     assert _cli(["--quads", "0"]) == 2
+    assert _cli(["--family", "sideways"]) == 2
