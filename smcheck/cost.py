@@ -172,7 +172,11 @@ class _SlotCounter:
         self.profile = profile
         self.producers = {i.result: i for i in ir.instructions(program.body) if i.result is not None}
         self.branch_only = _branch_only_compares(program.body) if profile.rules.compare_folds_into_branch else set()
-        self.hardware_counted = hardware_counter_items(program.body) if profile.limits.loops else set()
+        has_loops = profile.limits.loops
+        self.hardware_counted = hardware_counter_items(program.body) if has_loops else set()
+        self.float_counted = float_counter_loops(program.body) if has_loops else {}
+        self.split_breaks = {b for breaks in self.float_counted.values() for b in breaks}
+        self.producer_of = _producers(program.body)
         self.abs_paid: set[int] = set()
         self.indexes_paid: set[int] = set()
         self.program_uniforms = program.uniforms
@@ -224,6 +228,13 @@ class _SlotCounter:
     def if_(self, node: ir.If, depth: int, loop_depth: int) -> _Slots:
         slots = _Slots()
         slots.add(self.profile.cost("abs"), self._abs_instructions((node.cond,)))
+        if id(node) in self.split_breaks:  # if_comp + break + endif beside a float counter's break_ge
+            for name in ("if", "break", "endif"):
+                slots.add(self.profile.cost(name))
+            self.features.append(FeatureUse("flow_control", node.span))
+            self._charge(node.span, slots)
+            self.item_overhead[id(node)] = (slots.total, slots.total)
+            return slots
         if _is_conditional_break(node):
             slots.add(self.profile.cost("break_comp"))
             self.features.append(FeatureUse("flow_control", node.span))
@@ -247,11 +258,16 @@ class _SlotCounter:
         self.max_depth = max(self.max_depth, depth + 1)
         self.max_loop_depth = max(self.max_loop_depth, loop_depth + 1)
         head, tail = self.profile.cost("loop"), self.profile.cost("endloop")
+        entry, per_trip = _carried_copies(node, self.producer_of) if self.profile.limits.loops else (0, 0)
+        if id(node) in self.float_counted:
+            per_trip += 1  # the bound is moved into a temp for break_ge on every trip
+        copy = self.profile.cost("copy")
         slots = _Slots()
         slots.add(head)
         slots.add(tail)
+        slots.add(copy, entry + per_trip)
         self._charge(node.span, slots)
-        self.item_overhead[id(node)] = (head.slots, tail.slots)
+        self.item_overhead[id(node)] = (head.slots + entry * copy.slots, tail.slots + per_trip * copy.slots)
         body = self.block(node.body, depth + 1, loop_depth + 1)
         cont = self.block(node.continuing, depth + 1, loop_depth + 1)
         return _Slots(slots.alu + body.alu + cont.alu, slots.tex + body.tex + cont.tex)
@@ -376,17 +392,89 @@ def hardware_counter_items(body: ir.Block) -> set[int]:
     ``load $i; sge %i, N; if %c { break }`` and steps ``load $i; add %i, 1; store $i`` in its
     continuing block.  fxc compiles it to ``rep i0`` with the count in an integer register (every
     such loop in tests/golden/refcompile), so the exit test costs nothing.  The step is free too
-    unless the body reads ``i`` itself (then fxc keeps a float copy and adds to it).
+    unless the body reads ``i`` itself (then fxc keeps a float copy and adds to it).  A bound
+    computed at run time has no integer register: see :func:`float_counter_loops`.
     """
+    producers = _producers(body)
     free: set[int] = set()
     for block in _blocks(body):
         for n, item in enumerate(block.items):
             if isinstance(item, ir.Loop):
-                counted = _counter_items(item)
+                counted = _counter_items(item, producers)
                 free |= counted
                 if counted and id(item.continuing.items[0]) in counted:  # i unread: its init goes too
                     free |= _counter_init(block.items[:n], item.continuing.items[0].attrs.get("local"))
     return free
+
+
+def float_counter_loops(body: ir.Block) -> dict[int, set[int]]:
+    """id(Loop) -> ids of its other conditional breaks, for counters whose bound is computed.
+
+    ``for (int i = 0; i < n; ++i)`` with ``n = int(mix(...))`` has no integer register to count
+    in: fxc writes ``rep 255`` and keeps ``i`` as a float (its init ``mov``, then on every trip a
+    ``mov`` of the bound, ``break_ge`` and the ``add``), and every other exit of that loop becomes
+    ``if_ge`` / ``break`` / ``endif`` instead of ``break_comp`` (v130_pom_grad,
+    v130_steep_textureLod).  The IR's own counter code already costs what fxc pays, except the
+    bound's ``mov`` (charged by the loop) and the split breaks (charged by their If).
+    """
+    producers = _producers(body)
+    loops: dict[int, set[int]] = {}
+    for item in ir.walk(body):
+        if not (isinstance(item, ir.Loop) and _counter_pattern(item)) or _counter_items(item, producers):
+            continue
+        if _counter_step(item.continuing, item.body.items[0].attrs.get("local")) is None:
+            continue
+        exit_if = item.body.items[2]
+        loops[id(item)] = {id(i) for i in ir.walk(item.body)
+                           if isinstance(i, ir.If) and i is not exit_if and _is_conditional_break(i)}
+    return loops
+
+
+def _carried_copies(loop: ir.Loop, producers: dict[int, ir.Inst]) -> tuple[int, int]:
+    """``(before the loop, per trip)`` movs fxc adds for values carried from trip to trip.
+
+    fxc's loops come from SSA (spirv-cross), so a carried value is a phi, and fxc resolves the
+    phis with movs (listings of ps30/pom, ps30/steep_parallax, v130_pom_grad):
+
+    * a carried local whose new value is a texture fetch: one ``mov`` on entry (``mov r4.x,
+      r3.x``), and one per trip unless the loop tests the fetch's ``.x`` in place (``mov r2.z,
+      r4.w``); when the local holds the whole texel, the texel needs one more ``mov`` on entry;
+    * a carried local whose old value is copied into another local in the same trip
+      (``previous = current``): the new value is computed elsewhere and moved back once per trip.
+    """
+    entry = per_trip = 0
+    stores = [i for b in (loop.body, loop.continuing) for i in ir.instructions(b) if i.op == "store"]
+    for local, old_values, last_store in _carried_locals(loop):
+        producer = producers.get(id(last_store.args[0].ref))
+        if producer is not None and producer.op in TEXTURE_OPS:
+            entry += 2 if local.width > 1 else 1
+            tested = last_store.args[0].components[0] if local.width == 1 else None
+            per_trip += 0 if tested == 0 else 1  # a fetched .x stays where texld put it
+        if any(i.attrs.get("local") is not local and id(i.args[0].ref) in old_values for i in stores):
+            per_trip += 1
+    return entry, per_trip
+
+
+def _carried_locals(loop: ir.Loop):
+    """``(local, ids of its loads before it is written, its last store)`` for each local that a
+    trip reads before writing it."""
+    insts = [i for b in (loop.body, loop.continuing) for i in ir.instructions(b)
+             if i.op in ("load", "store") and isinstance(i.attrs.get("local"), ir.Local)]
+    last_store = {id(i.attrs["local"]): i for i in insts if i.op == "store"}
+    old_values: dict[int, set[int]] = {}
+    written: set[int] = set()
+    for inst in insts:
+        key = id(inst.attrs["local"])
+        if inst.op == "store":
+            written.add(key)
+        elif key in last_store and key not in written:
+            old_values.setdefault(key, set()).add(id(inst.result))
+    for key, loads in old_values.items():
+        yield last_store[key].attrs["local"], loads, last_store[key]
+
+
+def _producers(body: ir.Block) -> dict[int, ir.Inst]:
+    return {id(i.result): i for i in ir.instructions(body) if i.result is not None}
 
 
 def _blocks(block: ir.Block):
@@ -407,15 +495,22 @@ def _counter_init(before: list, counter) -> set[int]:
     return set()
 
 
-def _counter_items(loop: ir.Loop) -> set[int]:
+def _counter_pattern(loop: ir.Loop) -> bool:
+    """The loop starts with ``load $i; <compare> %i, bound; if %c { break }``."""
     items = loop.body.items
     if len(items) < 3 or not isinstance(items[2], ir.If) or not _is_conditional_break(items[2]):
-        return set()
+        return False
     load, compare, exit_if = items[:3]
-    if not (isinstance(load, ir.Inst) and load.op == "load" and not load.args
+    return (isinstance(load, ir.Inst) and load.op == "load" and not load.args
             and isinstance(compare, ir.Inst) and compare.op in COMPARE_OPS
-            and exit_if.cond.ref is compare.result and compare.args[0].ref is load.result
-            and _loop_invariant_bound(compare.args[1], loop)):
+            and exit_if.cond.ref is compare.result and compare.args[0].ref is load.result)
+
+
+def _counter_items(loop: ir.Loop, producers: dict[int, ir.Inst]) -> set[int]:
+    if not _counter_pattern(loop):
+        return set()
+    load, compare, exit_if = loop.body.items[:3]
+    if not _register_bound(compare.args[1], producers):
         return set()
     counter = load.attrs.get("local")
     step = _counter_step(loop.continuing, counter)
@@ -429,11 +524,12 @@ def _counter_items(loop: ir.Loop) -> set[int]:
     return free
 
 
-def _loop_invariant_bound(src: ir.Src, loop: ir.Loop) -> bool:
+def _register_bound(src: ir.Src, producers: dict[int, ir.Inst]) -> bool:
+    """A literal or a uniform: a count fxc can put in an integer register for ``rep i#``."""
     if isinstance(src.ref, ir.Const):
         return True
-    defined_inside = {id(i.result) for i in ir.instructions(loop.body) if i.result is not None}
-    return id(src.ref) not in defined_inside
+    producer = producers.get(id(src.ref))
+    return producer is not None and producer.op == "uniform"
 
 
 def _counter_step(continuing: ir.Block, counter) -> list[ir.Inst] | None:

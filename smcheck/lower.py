@@ -15,7 +15,9 @@ Decisions (docs/ir.md has the full list):
   ``sin``/``cos`` are the ``mad``/``frc``/``mad`` range reduction + ``sincos``, and so on.
 * ints and bools are floats: bools 0.0 / 1.0, int division truncates.
 * ``for (int i = C0; i < C1; i += C2)`` without writes to ``i`` in its body gets ``trip_count``
-  (``max_trips`` only when the body can ``break``); ``while`` / ``do`` loops get neither.
+  (``max_trips`` only when the body can ``break``, or the condition is ``i < C1 && ...``);
+  ``while`` / ``do`` loops get neither.
+* ``c ? a : b`` is a select, unless an arm contains a loop (a call to a march): then an If.
 
     >>> from smcheck.frontend import compile_source
     >>> fe = compile_source("void main() { gl_FragColor = vec4(0.5); }", "a.frag")
@@ -421,7 +423,10 @@ class _Lowerer:
         if s.init is not None:
             self.stmt(s.init)
         trips = _trip_count(s)
-        leaves = _can_leave(s.body)
+        bounded_by = _bounding_conjunct(s) if trips is None else None
+        if bounded_by is not None:  # for (...; i < C && cond; ...): at most C trips
+            trips = _trip_count(s, bounded_by)
+        leaves = _can_leave(s.body) or bounded_by is not None
         loop = ir.Loop(Block(), Block(), None if trips is None or leaves else trips, trips, s.span)
 
         def body():
@@ -569,6 +574,8 @@ class _Lowerer:
         if isinstance(e, A.Assign):
             return self.assign(e)
         if isinstance(e, A.Ternary):
+            if _contains_loop(e.then) or _contains_loop(e.otherwise):
+                return self.branching_ternary(e)
             cond = self.scalar(self.rvalue(e.cond))
             return self.select_tree(cond, self.rvalue(e.then), self.rvalue(e.otherwise))
         if isinstance(e, A.Sequence):
@@ -579,6 +586,17 @@ class _Lowerer:
         if isinstance(e, A.Call):
             return self.call(e)
         raise self.fail(f"unsupported expression {type(e).__name__}", e)
+
+    def branching_ternary(self, e: A.Ternary) -> RValue:
+        """``c ? f() : 0.0`` with a loop in an arm: an If, so only the chosen arm runs (GLSL
+        evaluates one operand, and a march behind a select would run for every pixel)."""
+        cond = self.scalar(self.rvalue(e.cond))
+        place = self.new_storage("ternary", e.ty)
+        then = self.nested(lambda: self.store_tree(place, self.rvalue(e.then), e.ty))
+        otherwise = self.nested(lambda: self.store_tree(place, self.rvalue(e.otherwise), e.ty))
+        self.span = e.span
+        self.block.items.append(ir.If(cond, then, otherwise, e.span))
+        return self.read_place(place)
 
     def name_value(self, e: A.Name) -> RValue:
         sym = e.ref
@@ -995,12 +1013,25 @@ def _ast_const(e: A.Expr | None) -> float | None:
 MAX_COUNTED_TRIPS = 1 << 16
 
 
-def _trip_count(s: A.For) -> int | None:
-    """Iterations of ``for (i = C0; i <op> C1; i += C2)`` when ``i`` is not written in the body."""
+def _bounding_conjunct(s: A.For) -> A.Expr | None:
+    """The conjunct of ``i < C && ...`` (either side, any depth) that alone bounds the loop."""
+    pending = [s.cond]
+    while pending:
+        cond = pending.pop(0)
+        if isinstance(cond, A.Binary) and cond.op == "&&":
+            pending += [cond.left, cond.right]
+        elif cond is not s.cond and _trip_count(s, cond) is not None:
+            return cond
+    return None
+
+
+def _trip_count(s: A.For, cond: A.Expr | None = None) -> int | None:
+    """Iterations of ``for (i = C0; i <op> C1; i += C2)`` when ``i`` is not written in the body
+    (``cond``, if given, stands for the loop's condition)."""
     counter, start = _loop_init(s.init)
-    if counter is None or start is None or not isinstance(s.cond, A.Binary):
+    cond = s.cond if cond is None else cond
+    if counter is None or start is None or not isinstance(cond, A.Binary):
         return None
-    cond = s.cond
     if isinstance(cond.left, A.Name) and cond.left.ref is counter:
         op, bound = cond.op, _ast_const(cond.right)
     elif isinstance(cond.right, A.Name) and cond.right.ref is counter:
@@ -1074,6 +1105,20 @@ def _writes(body: A.Stmt, sym: A.Symbol) -> bool:
             target = target.base
         if isinstance(target, A.Name) and target.ref is sym:
             return True
+    return False
+
+
+def _contains_loop(node: A.Node, seen: set | None = None) -> bool:
+    """A loop in ``node`` or in a user function it calls (transitively)."""
+    seen = set() if seen is None else seen
+    for n in _nodes(node):
+        if isinstance(n, (A.For, A.While, A.DoWhile)):
+            return True
+        if isinstance(n, A.Call) and n.ref is not None and n.ref.kind == "user" and n.ref.decl is not None \
+                and id(n.ref.decl) not in seen:
+            seen.add(id(n.ref.decl))
+            if n.ref.decl.body is not None and _contains_loop(n.ref.decl.body, seen):
+                return True
     return False
 
 

@@ -196,8 +196,9 @@ def test_steep_loop_ps_3_0_within_ten_percent_of_the_comment_line():
 def test_steep_loop_executed_count_multiplies_the_body_by_the_trip_bound():
     c = count(steep_loop(), "ps_3_0")
     body = 3 + 1 + 1 + 3  # break_comp, add, mad, texldd
-    loop_static = 3 + 2 + body  # loop + endloop around one copy of the body
-    assert c.executed_max == c.total - loop_static + 3 + 60 * (body + 2)
+    head = 3 + 1  # loop, and the mov of the carried fetched height into its register
+    loop_static = head + 2 + body  # loop + endloop around one copy of the body
+    assert c.executed_max == c.total - loop_static + head + 60 * (body + 2)
 
 
 def test_steep_loop_is_refused_by_ps_2_0_for_gradients_and_loops():
@@ -434,3 +435,56 @@ def test_ps30_counted_loop_counter_is_free_like_rep():
     uses_i = _counts_of(loop.replace("BODY", "float(i)"), "ps_3_0")
     assert plain.line_slots[("t.frag", 4)] == 5  # rep + endrep; no compare, break or add for i
     assert uses_i.line_slots[("t.frag", 4)] == 5 + 2  # a float copy of i: its initial mov and one add
+
+
+# ---------------------------------------------------------------- ps_3_0 loops as fxc writes them
+def counted_march(bound: str, tested_component: str = "x") -> ir.Program:
+    """``for (int i = 0; i < n; ++i) { if (h >= 0.5) break; h = texture(s, uv).<c>; }``.
+
+    ``bound`` is 'literal', 'uniform' or 'computed' (n = floor of a varying: no integer register).
+    """
+    b = Builder()
+    uv = b.input("uv", 2)
+    if bound == "literal":
+        n = ir.const(16.0)
+    elif bound == "uniform":
+        n = b.uniform("n", 1)
+    else:
+        n = b.emit("frc", swz(uv, "x"), width=1)
+    h, i = b.local("h", 1), b.local("i", 1)
+    b.emit("store", swz(b.tex("s", uv), tested_component), local=h)
+    b.emit("store", 0.0, local=i)
+    with b.loop(max_trips=16):
+        b.break_if(b.emit("sge", b.emit("load", width=1, local=i), n, width=1))
+        b.break_if(b.emit("sge", b.emit("load", width=1, local=h), 0.5, width=1))
+        b.emit("store", swz(b.tex("s", uv), tested_component), local=h)
+    loop = b.program.body.items[-1]
+    loop.continuing.items = []
+    b.blocks.append(loop.continuing)
+    b.emit("store", b.emit("add", b.emit("load", width=1, local=i), 1.0, width=1), local=i)
+    b.blocks.pop()
+    b.output(b.emit("load", width=1, local=h))
+    return b.program
+
+
+def test_a_computed_loop_bound_pays_a_float_counter_and_splits_the_other_exit():
+    # fxc (v130_steep_textureLod): rep 255; init mov; per trip mov of the bound, break_ge, add;
+    # the second exit becomes if_ge / break / endif (5) instead of break_comp (3).
+    register = count(counted_march("uniform"), "ps_3_0").total
+    computed = count(counted_march("computed"), "ps_3_0").total
+    frc = 1
+    counter = 1 + 1 + 3 + 1  # init mov, bound mov, break_ge, add
+    assert computed - register == frc + counter + (5 - 3)
+    assert count(counted_march("literal"), "ps_3_0").total == register
+
+
+def test_a_carried_fetch_tested_in_w_is_moved_every_trip():
+    # ps30/steep_parallax: mov r2.z, r3.w before the loop, mov r2.z, r4.w in it; a .x stays put.
+    x, w = counted_march("literal", "x"), counted_march("literal", "w")
+    assert count(w, "ps_3_0").total == count(x, "ps_3_0").total + 1
+    trips = 16
+    assert count(w, "ps_3_0").executed_max - count(x, "ps_3_0").executed_max == trips
+
+
+def test_steep_loop_matches_the_comment_line_with_the_entry_mov():
+    assert count(steep_loop(), "ps_3_0").total == 38  # mov r4.x, r3.x before rep i0

@@ -292,3 +292,57 @@ def test_format_ir_applies_defines_and_reports_errors(tmp_path):
     assert "(0.5, 0.5, 0.5, 0.5)" in format_ir(path, "ps_2_0", defines={"SCALE": "0.5"})
     with pytest.raises(SmcheckError):
         format_ir(path, "ps_2_0")  # SCALE undeclared: a located front-end error
+
+
+def _loops(program):
+    return [i for i in ir.walk(program.body) if isinstance(i, ir.Loop)]
+
+
+def test_a_conjunct_counter_bounds_the_loop():
+    # for (...; i < C && cond; ...) runs at most C trips: it unrolls for ps_2_0, and counts C in ps_3_0
+    body = """
+        float h = 0.0;
+        for (int i = 0; i < 6 && h < x; ++i) h += 0.25;
+        gl_FragColor = vec4(h);"""
+    fe = compile_source(f"varying float x; void main() {{ {body} }}", "t.frag")
+    from smcheck.lower import lower_program
+
+    loop = _loops(lower_program(fe.unit))[0]
+    assert (loop.trip_count, loop.max_trips) == (None, 6)
+    program = build(body, "varying float x;")
+    for x, expected in ((0.6, 0.75), (0.0, 0.0), (5.0, 1.5)):
+        assert run_ir(program, {"x": [x]})["color0"][0] == expected
+
+
+MARCH = """varying float x;
+    float march(float limit) { float h = 0.0; for (int i = 0; i < 8; i++) { if (h >= limit) break; h += 0.25; } return h; }"""
+
+
+def test_a_ternary_whose_arm_marches_becomes_a_branch():
+    fe = compile_source(f"{MARCH}\nvoid main() {{ gl_FragColor = vec4(x > 0.5 ? march(x) : -1.0); }}", "t.frag")
+    from smcheck.lower import lower_program
+
+    branch = next(i for i in lower_program(fe.unit).body.items if isinstance(i, ir.If))
+    assert _loops(ir.Program(branch.then)) and not _loops(ir.Program(branch.otherwise))
+    program = compile_program(fe, "ps_2_0", check_each_pass=True)
+    for x, expected in ((0.6, 0.75), (0.2, -1.0), (5.0, 2.0)):
+        assert run_ir(program, {"x": [x]})["color0"][0] == expected
+    kept = compile_program(fe, "ps_3_0", check_each_pass=True)
+    assert any(isinstance(i, ir.If) and _loops(ir.Program(i.then)) for i in kept.body.items)
+
+
+def test_a_ternary_without_a_loop_stays_a_select():
+    program = build("gl_FragColor = vec4(x > 0.5 ? x * 2.0 : -1.0);", "varying float x;", profile="ps_3_0")
+    assert not any(isinstance(i, ir.If) for i in ir.walk(program.body)) and "cmp" in ops_of(program)
+
+
+def test_steep_parallax_with_no_bump_loses_its_march():
+    # docs/specialisation.md: bumpScale = 0 makes uv constant; the march only re-reads one texel
+    from smcheck import cost
+    from smcheck.frontend import load_shader
+
+    fe = load_shader(Path(__file__).resolve().parents[1] / "shaders" / "ps30" / "steep_parallax.frag")
+    generic = compile_program(fe, "ps_3_0")
+    flat = compile_program(fe, "ps_3_0", constants={"bumpScale": 0.0}, check_each_pass=True)
+    assert _loops(generic) and not _loops(flat)
+    assert cost.count(flat, "ps_3_0").executed_max < cost.count(generic, "ps_3_0").executed_max / 50

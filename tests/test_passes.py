@@ -120,6 +120,29 @@ def test_fold_reassociates_constant_chains():
 
 
 # ---------------------------------------------------------------- copyprop
+def test_fold_knows_floor_is_whole_so_int_of_it_is_free():
+    # float n = floor(x); int(n): trunc(n) = cmp(n, n - frc n, n + frc -n) -> n
+    b = Builder()
+    x = b.input("x", 1)
+    floor = b.op("add", x, Src(b.op("frc", x).ref, neg=True))
+    down = b.op("add", floor, Src(b.op("frc", floor).ref, neg=True))
+    up = b.op("add", floor, b.op("frc", Src(floor.ref, neg=True)))
+    b.output(b.op("cmp", floor, down, up))
+    for module in (fold, fold, dce):
+        run(module, b.program)
+    assert ops(b.program).count("frc") == 1 and "cmp" not in ops(b.program)
+    assert output_src(b.program).ref is floor.ref
+
+
+def test_fold_keeps_frc_of_a_value_not_known_whole():
+    b = Builder()
+    x = b.input("x", 1)
+    half = b.op("add", x, Src(b.op("frc", b.op("mul", x, const(2.0))).ref, neg=True))
+    b.output(b.op("frc", half))
+    run(fold, b.program)
+    assert ops(b.program).count("frc") == 2
+
+
 def test_copyprop_composes_swizzle_and_negate_into_sources():
     b = Builder()
     x = b.input("v", 4)
@@ -216,6 +239,89 @@ def test_mem2reg_forgets_slots_stored_in_a_loop_and_merges_ifs():
     b.output(b.op("add", after_if, after_loop))
     run(mem2reg, b.program)
     assert ops(b.program).count("load") == 2
+
+
+def _stored(program, local):
+    return [i for i in insts(program) if i.op == "store" and i.attrs["local"] is local]
+
+
+def test_mem2reg_drops_a_store_of_the_value_just_loaded():
+    b = Builder()
+    x = b.input("a", 2)
+    uv, other = b.local("uv", 2), b.local("other", 2)
+    b.store(uv, x)
+    body = Block()
+    b.block.items.append(Loop(body, max_trips=4))
+    b.block = body
+    v = b.load(uv)
+    b.store(uv, v)                      # uv -= 0 * delta after folding
+    w = b.load(uv)
+    b.store(other, w)
+    b.store(uv, Src(w.ref, (1, 0)))     # a swizzled copy changes the slot: kept
+    body.items.append(Break())
+    run(mem2reg, b.program)
+    assert [st.args[0].swizzle for st in _stored(b.program, uv)] == [None, (1, 0)]
+
+
+def test_mem2reg_keeps_a_slot_a_loop_only_restores():
+    # after the store above is gone and CSE merged the fetches: the loop re-stores the entry texel
+    b = Builder()
+    x = b.input("a", 2)
+    b.program.samplers["s"] = ir.SamplerInfo("s", "2d")
+    texel = b.op("texld", x, width=4, sampler="s", dim="2d")
+    nb, h = b.local("nb", 4), b.local("h", 1)
+    b.store(nb, texel)
+    b.store(h, const(1.0))
+    body = Block()
+    b.block.items.append(Loop(body, max_trips=8))
+    b.block = body
+    seen = b.load(nb)
+    b.block.items.append(If(b.op("sge", Src(seen.ref, (3,)), b.load(h)), Block([Break()])))
+    b.store(h, b.op("add", b.load(h), const(-0.1)))
+    b.store(nb, texel)
+    b.block = b.program.body
+    b.output(b.load(nb))
+    run(mem2reg, b.program)
+    out = output_src(b.program)
+    assert out.ref is texel.ref            # the loop does not change nb
+    compare = next(i for i in insts(b.program) if i.op == "sge")
+    assert compare.args[0].ref is texel.ref and compare.args[1].ref is not None
+    assert any(i.op == "load" and i.attrs["local"] is h for i in insts(b.program))  # h does change
+
+
+def _march_loop(b, local, effect=None):
+    body = Block()
+    b.block.items.append(Loop(body, max_trips=8))
+    saved, b.block = b.block, body
+    value = b.load(local)
+    b.block.items.append(If(b.op("sge", value, const(0.5)), Block([Break()])))
+    b.store(local, b.op("add", value, const(0.1)))
+    if effect is not None:
+        b.block.items.append(effect)
+    b.block = saved
+
+
+def test_dce_deletes_a_loop_whose_results_nobody_reads():
+    b = Builder()
+    x = b.input("a", 1)
+    vis = b.local("vis", 1)
+    b.store(vis, x)
+    _march_loop(b, vis)
+    b.output(x)
+    run(dce, b.program)
+    assert not any(isinstance(i, Loop) for i in ir.walk(b.program.body)) and vis not in b.program.locals
+
+
+@pytest.mark.parametrize("read_after, effect", [(True, None), (False, "texkill")])
+def test_dce_keeps_a_loop_that_is_read_or_has_an_effect(read_after, effect):
+    b = Builder()
+    x = b.input("a", 1)
+    vis = b.local("vis", 1)
+    b.store(vis, x)
+    _march_loop(b, vis, Inst("texkill", (x,)) if effect else None)
+    b.output(b.load(vis) if read_after else x)
+    run(dce, b.program)
+    assert any(isinstance(i, Loop) for i in ir.walk(b.program.body))
 
 
 # ---------------------------------------------------------------- madfuse / modifiers / selects

@@ -43,9 +43,6 @@ _VECTORISE = "fxc packs independent scalar/vec2 work into one vec4 instruction; 
 _ELSE_IF = ("if/else-if chain: ifconvert re-selects on conditions an outer select already decided "
             "(3 add + 6 cmp where fxc has 1 vec3 add + 3 cmp), and fxc folds the later "
             "floor(level * 4 + 0.5) into the selected literals")
-_DYNAMIC_WHILE = ("computed loop bound (int(mix(...))): fxc runs rep 255 with a float counter (init mov, "
-                  "mov + break_ge + add per trip), writes the second exit as if_ge/break/endif rather "
-                  "than break_comp, and adds movs for loop-carried values; cost.py charges a plain rep")
 #: (shader name as in refcompile.json, profile, check) -> why smcheck is off there
 KNOWN_GAPS: dict[tuple[str, str, str], str] = {
     ("corpus.v130_toon_switch", "ps_2_0", "verdict"): "switch is not supported (tests/corpus/unsupported)",
@@ -62,8 +59,6 @@ KNOWN_GAPS: dict[tuple[str, str, str], str] = {
     ("corpus.v120_const_arrays_kernel", "ps_3_0", "total"): _VECTORISE + " (both tap offsets in one mad)",
     ("corpus.v120_long_alu_chain", "ps_2_0", "total"): _VECTORISE,
     ("corpus.v120_long_alu_chain", "ps_3_0", "total"): _VECTORISE,
-    ("corpus.v130_pom_grad", "ps_3_0", "total"): _DYNAMIC_WHILE,
-    ("corpus.v130_steep_textureLod", "ps_3_0", "total"): _DYNAMIC_WHILE,
     ("corpus.v330_pom_soft_shadow", "ps_3_0", "total"): "fxc merges the selects of two const arrays into one",
 }
 

@@ -142,7 +142,35 @@ def _simplify(inst: Inst, defs: dict[Value, Inst]) -> Src | Inst | None:
         return _simplify_pow(inst)
     if op == "vec" and len(a) == 1:
         return a[0]
+    if op == "frc" and _integral(a[0], defs):
+        return const_src([0.0])
     return None
+
+
+def _integral(src: Src, defs: dict[Value, Inst], depth: int = 0) -> bool:
+    """True when every component ``src`` reads is a whole number: a literal, ``floor`` (``x -
+    frc x``), ``ceil`` (``x + frc -x``) or a select between whole numbers (the int() truncation).
+    So ``int(floor(x))`` costs nothing after the floor, as in fxc's ps30/steep_parallax."""
+    vals = const_values(src)
+    if vals is not None:
+        return all(v == int(v) for v in vals if v == v and abs(v) != float("inf"))
+    inst = defs.get(src.ref) if isinstance(src.ref, Value) and depth < 8 else None
+    if inst is None or inst.sat:
+        return False
+    if inst.op == "cmp":
+        return _integral(inst.args[1], defs, depth + 1) and _integral(inst.args[2], defs, depth + 1)
+    if inst.op != "add":
+        return False
+    for x, f in ((inst.args[0], inst.args[1]), (inst.args[1], inst.args[0])):
+        frc = defs.get(f.ref) if isinstance(f.ref, Value) and not f.abs else None
+        if frc is None or frc.op != "frc" or f.swizzle is not None or x.abs:
+            continue
+        inner = frc.args[0]
+        if f.neg and same_src(inner, x):
+            return True  # x - frc(x)
+        if not f.neg and same_src(inner, negate(x)):
+            return True  # x + frc(-x)
+    return False
 
 
 def _reassociate(inst: Inst, defs: dict[Value, Inst]) -> Inst | None:

@@ -9,6 +9,13 @@ leaves it undefined)::
     store local=$c.3, %1             ->   (gone after DCE)
     store local=$c.3 mask=.y, 0.5    ->   (gone after DCE)
     %4:2 = load local=$c.3           ->   %4:2 = vec %1.x, 0.5
+
+A store of the value just loaded from the same slot is dropped, and a loop keeps what it knows
+about a slot that every store inside it sets back to the value it held on entry (a march whose
+step is 0 once a scene fixes ``bumpScale = 0``)::
+
+    %5:2 = load local=$uv.2          ->   %5:2 = load local=$uv.2
+    store local=$uv.2, %5            ->   (gone)
 """
 
 from __future__ import annotations
@@ -31,8 +38,42 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
         for element in range(local.array or 1):
             state[(local, element)] = [const_src([0.0])] * local.width
     mapping: dict[Value, Src] = {}
-    changed = _walk(program.body, state, mapping)
+    changed = _drop_self_stores(program.body)
+    changed |= _walk(program.body, state, mapping)
     return substitute(program, mapping) or changed
+
+
+def _drop_self_stores(block: Block) -> bool:
+    """Delete ``store $x, %v`` where ``%v = load $x`` (whole slot, no modifier) earlier in this
+    block with no store to ``$x`` in between, nested blocks included."""
+    changed = False
+    loaded: dict[Local, Value] = {}  # slot -> the value a whole load of it read, still current
+    items = []
+    for item in block.items:
+        if isinstance(item, Inst) and item.op == "load" and not item.args:
+            loaded[item.attrs["local"]] = item.result
+        elif isinstance(item, Inst) and item.op == "store":
+            local = item.attrs["local"]
+            if _stores_loaded_value(item, loaded.get(local)):
+                changed = True
+                continue
+            loaded.pop(local, None)
+        elif isinstance(item, (If, Loop)):
+            for inner in (item.then, item.otherwise) if isinstance(item, If) else (item.body, item.continuing):
+                changed |= _drop_self_stores(inner)
+                for local in _stored_locals(inner):
+                    loaded.pop(local, None)
+        items.append(item)
+    block.items = items
+    return changed
+
+
+def _stores_loaded_value(store: Inst, value: Value | None) -> bool:
+    local: Local = store.attrs["local"]
+    src = store.args[0]
+    mask = store.attrs.get("mask")
+    return (value is not None and len(store.args) == 1 and src.ref is value and not src.neg and not src.abs
+            and src.components == tuple(range(local.width)) and (mask is None or tuple(mask) == tuple(range(local.width))))
 
 
 def _index(inst: Inst, position: int) -> int | None:
@@ -69,13 +110,35 @@ def _walk(block: Block, state: State, mapping: dict[Value, Src]) -> bool:
             state.update(_merge(item, then_state, else_state))
         elif isinstance(item, Loop):
             stored = _stored_locals(item.body) | _stored_locals(item.continuing)
-            _forget(state, stored)
+            _forget(state, {local for local in stored if not _restores_entry_value(item, local, state, mapping)})
             inner = dict(state)
             changed |= _walk(item.body, inner, mapping)
             changed |= _walk(item.continuing, inner, mapping)
         items.append(item)
     block.items = items
     return changed
+
+
+def _restores_entry_value(loop: Loop, local: Local, state: State, mapping: dict[Value, Src]) -> bool:
+    """True when every store to ``local`` in ``loop`` writes, whole, the Src it holds on entry,
+    and that Src is a literal or a Value from outside the loop: the loop leaves it unchanged."""
+    entry = state.get((local, 0))
+    if local.array or entry is None or any(c is None for c in entry):
+        return False
+    inside = {i.result for b in (loop.body, loop.continuing) for i in ir.instructions(b) if i.result is not None}
+    stores = [i for b in (loop.body, loop.continuing) for i in ir.instructions(b)
+              if i.op == "store" and i.attrs["local"] is local]
+    for store in stores:
+        value = _resolve(store.args[0], mapping)
+        mask = store.attrs.get("mask")
+        if len(store.args) != 1 or (mask is not None and tuple(mask) != tuple(range(local.width))):
+            return False
+        if isinstance(value.ref, Value) and value.ref in inside:
+            return False
+        pieces = [component(value, i if value.width > 1 else 0) for i in range(local.width)]
+        if not all(_same(a, b) for a, b in zip(pieces, entry)):
+            return False
+    return True
 
 
 def _resolve(src: Src, mapping: dict[Value, Src]) -> Src:
