@@ -399,6 +399,18 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 
 # ---------------------------------------------------------------- wiring
+def cmd_bench(args: argparse.Namespace) -> int:
+    from . import bench
+    from .diagnostics import SmcheckError, format_diagnostic
+
+    try:
+        return bench.main_bench(args)
+    except SmcheckError as exc:
+        for diag in exc.diagnostics:
+            print(format_diagnostic(diag), file=sys.stderr)
+        return EXIT_FAIL
+
+
 def cmd_stress(args: argparse.Namespace) -> int:
     from . import stress
 
@@ -424,6 +436,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
     p.add_argument("--scene", metavar="SCENE", help="also count the shader specialised on the scene's uniforms")
     p.set_defaults(func=cmd_budget)
+
+    p = sub.add_parser("bench", help="run time against error for every technique and quality setting")
+    from .bench import add_arguments as bench_arguments  # numpy-free at import
+
+    bench_arguments(p)
+    p.set_defaults(func=cmd_bench)
 
     p = sub.add_parser("stress", help="numerical stability stress suite (fp32/fp24/fp16 against fp64)")
     _stress_arguments(p)

@@ -23,5 +23,9 @@ void main()
     vec3 N = normalize(texture2D(normalBumpMap, texCoord).rgb * 2.0 - 1.0);
     vec3 L = normalize(tsL);
     vec4 albedo = texture2D(colorMap, texCoord);
+#ifdef SMCHECK_HIT_OUTPUT
+    gl_FragColor = vec4(texCoord, 1.0, 1.0);   // smcheck bench: no parallax, the polygon at height 1
+#else
     gl_FragColor = vec4(shade(albedo.rgb, N, L), albedo.a);
+#endif
 }

@@ -30,7 +30,11 @@ void main()
     float offset = (height - 0.5) * bumpScale;
     vec2 uv = texCoord + offset * V.xy * V.z;               // N.V = V.z in tangent space
 
+#ifdef SMCHECK_HIT_OUTPUT
+    gl_FragColor = vec4(uv, height, 1.0);   // smcheck bench: the shifted uv, not a colour
+#else
     vec3 N = normalize(texture2D(normalBumpMap, uv).rgb * 2.0 - 1.0);
     vec4 albedo = texture2D(colorMap, uv);
     gl_FragColor = vec4(shade(albedo.rgb, N, normalize(tsL)), albedo.a);
+#endif
 }

@@ -51,6 +51,9 @@ void main()
     float height = 1.0;            // ray height at step i
     vec2 hitUV = texCoord;         // uv of the first sample at or below the surface
     float searching = 1.0;         // 1 until a hit was seen
+#ifdef SMCHECK_HIT_OUTPUT
+    float hitHeight = 1.0;         // smcheck bench: the ray height at hitUV
+#endif
 
     for (int i = 0; i < STEPS; ++i) {
         float surface = texture2D(normalBumpMap, uv).a;
@@ -58,9 +61,16 @@ void main()
         height -= stepHeight;
         uv -= delta;
         hitUV -= delta * searching;
+#ifdef SMCHECK_HIT_OUTPUT
+        hitHeight -= stepHeight * searching;
+#endif
     }
 
+#ifdef SMCHECK_HIT_OUTPUT
+    gl_FragColor = vec4(hitUV, hitHeight, 1.0);   // smcheck bench: the hit, not a colour
+#else
     vec3 N = normalize(texture2D(normalBumpMap, hitUV).rgb * 2.0 - 1.0);
     vec4 albedo = texture2D(colorMap, hitUV);
     gl_FragColor = vec4(shade(albedo.rgb, N, normalize(tsL)), albedo.a);
+#endif
 }

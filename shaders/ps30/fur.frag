@@ -41,7 +41,11 @@ void main()
     vec3 V = normalize(tsE);
     vec3 L = normalize(tsL);
     float lod = mipLevel(texCoord, furMapSize);
+#ifdef STEPS
+    float numSteps = float(STEPS);             // smcheck bench: a fixed step count
+#else
     float numSteps = floor(mix(MAX_STEPS, MIN_STEPS, V.z));
+#endif
     float stepHeight = 1.0 / numSteps;
     vec2 delta = V.xy * bumpScale / (V.z * numSteps);
 
@@ -61,5 +65,9 @@ void main()
     bool hitStrand = strand.a > 0.0;
     vec3 albedo = hitStrand ? base.rgb * strand.rgb * occlusion : base.rgb * (1.0 - ROOT_DARKENING);
     float diffuse = max(L.z, 0.0);              // strands lit like the underlying surface
+#ifdef SMCHECK_HIT_OUTPUT
+    fragColor = vec4(uv, height, 1.0);   // smcheck bench: where the march stopped, not a colour
+#else
     fragColor = vec4(albedo * (ambient + lightColor * diffuse), 1.0);
+#endif
 }

@@ -59,8 +59,12 @@ void main()
     float t = denominator != 0.0 ? above / denominator : 0.0;   // 0 = previous sample, 1 = this one
     vec2 hitUV = uv + delta * (1.0 - t);
 
+#ifdef SMCHECK_HIT_OUTPUT
+    fragColor = vec4(hitUV, mix(previousRayHeight, rayHeight, t), 1.0);   // smcheck bench: the hit, not a colour
+#else
     vec3 N = normalize(textureGrad(normalBumpMap, hitUV, dx, dy).rgb * 2.0 - 1.0);
     vec4 albedo = textureGrad(colorMap, hitUV, dx, dy);
     float diffuse = max(dot(N, normalize(tsL)), 0.0);
     fragColor = vec4(albedo.rgb * (ambient + lightColor * diffuse), albedo.a);
+#endif
 }

@@ -13,8 +13,12 @@
 // what a ps_2_0 dependency chain (at most 3rd order) cannot express.
 #version 330
 
+#ifndef LINEAR_STEPS
 #define LINEAR_STEPS 16
+#endif
+#ifndef BINARY_STEPS
 #define BINARY_STEPS 6
+#endif
 
 uniform sampler2D normalBumpMap;   // rgb = normal * 0.5 + 0.5, a = height in [0,1], 1 = top
 uniform sampler2D colorMap;
@@ -59,10 +63,15 @@ void main()
 {
     vec3 V = normalize(tsE);
     vec2 rayOffset = V.xy * bumpScale / V.z;
-    vec2 uv = texCoord - rayOffset * intersectRelief(rayOffset);
+    float depth = intersectRelief(rayOffset);
+    vec2 uv = texCoord - rayOffset * depth;
 
+#ifdef SMCHECK_HIT_OUTPUT
+    fragColor = vec4(uv, 1.0 - depth, 1.0);   // smcheck bench: the hit and its height, not a colour
+#else
     vec3 N = normalize(texture(normalBumpMap, uv).rgb * 2.0 - 1.0);
     vec4 albedo = texture(colorMap, uv);
     float diffuse = max(dot(N, normalize(tsL)), 0.0);
     fragColor = vec4(albedo.rgb * (ambient + lightColor * diffuse), albedo.a);
+#endif
 }

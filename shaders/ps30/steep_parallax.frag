@@ -72,7 +72,11 @@ void main()
         ++i;
     }
 
+#ifdef SMCHECK_HIT_OUTPUT
+    fragColor = vec4(uv, height, 1.0);   // smcheck bench: where the march stopped, not a colour
+#else
     vec3 N = normalize(normalBump.rgb * 2.0 - 1.0);
     vec4 albedo = textureLod(colorMap, uv, lod);
     fragColor = vec4(shade(albedo.rgb, N, normalize(tsL)), albedo.a);
+#endif
 }
