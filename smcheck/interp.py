@@ -8,9 +8,12 @@ profile's run-time limits.  docs/interpreter.md explains the design; in short:
 * **Lanes** come in 2x2 quads: lanes 4k..4k+3 are (x0,y0), (x1,y0), (x0,y1), (x1,y1) of one quad
   (window coordinates, y up).  Implicit texture LOD uses *coarse* quad differences:
   ddx = v[x1,y0] - v[x0,y0], ddy = v[x0,y1] - v[x0,y0], shared by the four lanes.  ``dsx`` /
-  ``dsy`` are coarse too by default; ``derivatives='fine'`` makes them per row / per column
-  (ddx of a lane = the difference along its own row), which is what llvmpipe computes for
-  dFdx / dFdy (measured, docs/equivalence.md).
+  ``dsy`` are *fine* by default, per row / per column (ddx of a lane = the difference along its
+  own row), which is what llvmpipe computes for dFdx / dFdy (measured, docs/equivalence.md);
+  ``derivatives='coarse'`` makes them one per quad.
+* **Backends**: ``backend='numpy'`` (this module) or ``'numba'`` (``interp_numba.py``: the
+  program compiled to per-quad machine code, same results bit for bit, falls back to numpy for
+  what it does not cover).
 * **Frames**: values live in a frame, a set of whole quads of the tile.  An ``If`` runs each side
   in a frame of only the quads that take it (the other lanes of such a quad ride along as
   *passengers*: they compute, for derivatives, but their effects are masked); lanes that leave
@@ -36,6 +39,7 @@ profile's run-time limits.  docs/interpreter.md explains the design; in short:
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from typing import Callable, Mapping
 
@@ -47,6 +51,8 @@ from .ops import OPS, TEXTURE_OPS
 from .precision import PrecisionMode, precision_mode
 
 TILE_LANES = 16384
+BACKENDS = ("numpy", "numba")
+TRANSCENDENTAL_OPS = frozenset({"exp", "log", "pow", "sincos"})  # evaluated in float64, see alu()
 COMPACT_BELOW = 0.5  # a loop re-gathers its frame when fewer than this share of quads still run
 
 # per-lane status codes while a block runs
@@ -75,6 +81,21 @@ class Limits:
 GUARD_LIMITS = Limits(max_loop_iterations=65536, max_executed=1 << 22)
 
 
+@dataclass(frozen=True)
+class Skip:
+    """Work the numpy backend leaves out because a scene does not need it (all on by default;
+    each can be switched off to measure what it saves; the image is the same either way).
+
+    ``uncovered``: run only quads with a covered pixel (and their helper lanes);
+    ``compact``: a loop re-gathers its frame when fewer than half of its quads still run;
+    ``early_exit``: a loop stops as soon as no lane is left in it (else it runs to its limit).
+    """
+
+    uncovered: bool = True
+    compact: bool = True
+    early_exit: bool = True
+
+
 @dataclass
 class RunResult:
     """What a run produced, per lane (lanes in the caller's order)."""
@@ -88,6 +109,8 @@ class RunResult:
     covered: np.ndarray  # bool (lanes,): False for helper lanes (their outputs stay 0)
     precision: str = "fp32"
     limits: Limits = field(default_factory=lambda: GUARD_LIMITS)
+    backend: str = "numpy"  # the backend that really ran ('numba' falls back to 'numpy')
+    fallback_reason: str | None = None  # why backend='numba' ran on numpy, if it did
 
 
 # ================================================================ run-time state
@@ -179,8 +202,9 @@ class _Compiler:
 
     def __init__(self, program: ir.Program, mode: PrecisionMode, quad: int, limits: Limits,
                  uniforms: dict[str, np.ndarray], samplers: Mapping[str, object],
-                 derivatives: str = "coarse"):
+                 derivatives: str = "coarse", skip: "Skip | None" = None):
         self.program = program
+        self.skip = skip or Skip()
         self.mode = mode
         self.dtype = mode.dtype
         self.quad = quad  # lanes per derivative group: 4 (2x2 quads) or 1 (no derivatives)
@@ -254,6 +278,10 @@ class _Compiler:
 
     def alu(self, inst: ir.Inst, evaluate):
         readers = [self.reader(s) for s in inst.args]
+        if inst.op in TRANSCENDENTAL_OPS and self.dtype == np.float32:
+            # numpy's float32 exp2/log2/sin/cos/power are not correctly rounded (and differ from
+            # libm); float64 rounded once is, almost always, so every backend agrees bit for bit
+            readers = [_widened(r) for r in readers]
         finish, vid = self.finisher(inst), inst.result.id
         if len(readers) == 1:
             (a,) = readers
@@ -542,6 +570,8 @@ class _Compiler:
         max_iterations = self.limits.max_loop_iterations
         max_executed = self.limits.max_executed
         quad = self.quad
+        compact_below = COMPACT_BELOW if self.skip.compact else 0.0
+        early_exit = self.skip.early_exit
 
         def run(ctx):
             outer = ctx.frame
@@ -586,12 +616,12 @@ class _Compiler:
                     status = _mark_returned(status, outer, it.frame, stopped)
                     nxt = (np.ones(it.frame.n, bool) if nxt is None else nxt) & ~stopped
                     count = int(np.count_nonzero(nxt))
-                if count == 0:
+                if count == 0 and early_exit:
                     break
                 if nxt is None:  # every lane goes round again: same frame, fresh counters
                     it = _Ctx(it.frame, None, count)
                 else:
-                    it = _next_iteration(outer, it.frame, nxt, count, quad)
+                    it = _next_iteration(outer, it.frame, nxt, count, quad, compact_below)
             return status
         return run
 
@@ -599,6 +629,10 @@ class _Compiler:
 # ================================================================ helpers for the closures
 def _identity(a):
     return a
+
+
+def _widened(reader):
+    return lambda frame: reader(frame).astype(np.float64)
 
 
 def _swizzler(swizzle, width):
@@ -686,12 +720,13 @@ def _narrow(ctx: _Ctx, mask: np.ndarray, count: int, quad: int) -> _Ctx:
     return _Ctx(frame.child(idx), None, count)
 
 
-def _next_iteration(outer: _Frame, frame: _Frame, nxt: np.ndarray, count: int, quad: int) -> _Ctx:
+def _next_iteration(outer: _Frame, frame: _Frame, nxt: np.ndarray, count: int, quad: int,
+                    compact_below: float = COMPACT_BELOW) -> _Ctx:
     """The next loop iteration's context: keep the frame while at least COMPACT_BELOW of its quads
     still run, else compact to a child of the loop's outer frame (short gather chains)."""
     quads = nxt.reshape(-1, quad).any(axis=1) if quad > 1 else nxt
     kept = int(np.count_nonzero(quads))
-    if kept * quad >= COMPACT_BELOW * frame.n:
+    if kept * quad >= compact_below * frame.n:
         return _Ctx(frame, None if count == frame.n else nxt, count)
     first = np.flatnonzero(quads) * quad
     idx = (first[:, None] + np.arange(quad)).ravel() if quad > 1 else first
@@ -771,7 +806,7 @@ def run(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Mapping
         samplers: Mapping[str, object], *, precision: str = "fp32", quad_layout: bool = True,
         limits: Limits | None = None, covered: np.ndarray | None = None, lanes: int | None = None,
         honour_partial: bool = True, tile_lanes: int = TILE_LANES,
-        derivatives: str = "coarse") -> RunResult:
+        derivatives: str = "fine", backend: str | None = None, skip: Skip | None = None) -> RunResult:
     """Run ``program`` for every lane.
 
     ``inputs`` maps varying names to ``(width, lanes)`` arrays (``(lanes,)`` for scalars) in quad
@@ -781,9 +816,17 @@ def run(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Mapping
     derivatives.  ``precision`` is a mode of ``precision.py``; ``limits`` defaults to the
     program's profile's (``Limits.for_profile``).  ``derivatives`` ('coarse' | 'fine') is how
     ``dsx`` / ``dsy`` differentiate (implicit texture LOD is always coarse, one per quad).
+    ``backend`` is 'numpy' (always available) or 'numba' (``interp_numba.py``: compiled, same
+    results; programs or modes it does not cover, or a missing numba, run on numpy and say so in
+    ``RunResult.fallback_reason``); None reads ``$SMCHECK_BACKEND``, else 'numpy'.  ``skip``
+    switches the numpy backend's work savings off one by one (for benchmarks; results are the
+    same either way).
     """
     if derivatives not in ("coarse", "fine"):
         raise SmcheckError.at(None, f"derivatives must be 'coarse' or 'fine', not {derivatives!r}")
+    backend = backend or os.environ.get("SMCHECK_BACKEND") or "numpy"
+    if backend not in BACKENDS:
+        raise SmcheckError.at(None, f"backend must be one of {BACKENDS}, not {backend!r}")
     mode = precision_mode(precision, honour_partial)
     limits = limits or Limits.for_profile(program.profile)
     quad = 4 if quad_layout else 1
@@ -793,25 +836,53 @@ def run(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Mapping
         raise SmcheckError.at(None, f"{n} lanes is not a whole number of 2x2 quads")
     covered = np.ones(n, bool) if covered is None else np.asarray(covered, bool).reshape(n)
     compiler = _Compiler(program, mode, quad, limits, _prepare_uniforms(program, uniforms, mode),
-                         samplers, derivatives)
-    main = compiler.block(program.body)
+                         samplers, derivatives, skip)
     result = _empty_result(program, n, mode, covered, limits)
+    if backend == "numba":
+        reason = _numba_obstacle(program, mode, samplers, quad)
+        if reason is None:
+            from . import interp_numba
+
+            interp_numba.execute(program, data, compiler.uniforms, samplers, result, quad, limits,
+                                 derivatives)
+            result.backend = "numba"
+            return _finish(result, limits)
+        result.fallback_reason = reason
+    main = compiler.block(program.body)
     tile_lanes = max(quad, tile_lanes - tile_lanes % quad)
     for start in range(0, n, tile_lanes):
         stop = min(n, start + tile_lanes)
         tile = _make_tile(result, data, compiler.local_ids.values(), start, stop, mode.dtype)
-        _run_tile(main, tile, covered[start:stop], quad)
+        _run_tile(main, tile, covered[start:stop] if compiler.skip.uncovered else None, quad)
+    return _finish(result, limits)
+
+
+def _finish(result: RunResult, limits: Limits) -> RunResult:
     result.limit_hit[result.executed > limits.max_executed] |= LIMIT_EXECUTED
     _silence_helpers(result)
     return result
 
 
-def _run_tile(main, tile: _Tile, covered: np.ndarray, quad: int) -> None:
-    """Run the quads of the tile that have a covered lane.  Their helper lanes run as real lanes
-    (their own control flow, locals and loop exits, as on a GPU, so derivatives see the values a
-    GPU would); :func:`_silence_helpers` drops what they wrote afterwards."""
+def _numba_obstacle(program, mode, samplers, quad) -> str | None:
+    """Why the numba backend cannot run this (None: it can)."""
+    from . import interp_numba
+
+    if not interp_numba.available():
+        return "numba is not installed (pip install 'smcheck[fast]')"
+    return interp_numba.unsupported(program, mode, samplers, quad)
+
+
+def _run_tile(main, tile: _Tile, covered: np.ndarray | None, quad: int) -> None:
+    """Run the quads of the tile that have a covered lane (every quad if ``covered`` is None).
+    Their helper lanes run as real lanes (their own control flow, locals and loop exits, as on a
+    GPU, so derivatives see the values a GPU would); :func:`_silence_helpers` drops what they
+    wrote afterwards."""
     root = _Frame(tile, None, None, tile.n)
     ctx = _Ctx(root, None, tile.n)
+    if covered is None:
+        main(ctx)
+        ctx.flush()
+        return
     running = np.repeat(covered.reshape(-1, quad).any(axis=1), quad) if quad > 1 else covered
     count = int(np.count_nonzero(running))
     if count == 0:

@@ -211,13 +211,21 @@ def test_derivatives_of_a_linear_input_are_its_slopes():
     np.testing.assert_allclose(res.colors["color0"][1], -5)
 
 
-def test_derivatives_are_coarse_one_per_quad():
+def test_coarse_derivatives_are_one_per_quad():
     x, y = quad_grid(4, 4)
-    res = run(derivative_program(), {"v": x * y}, {}, {})
+    res = run(derivative_program(), {"v": x * y}, {}, {}, derivatives="coarse")
     y0 = np.repeat(y[::4], 4)
     x0 = np.repeat(x[::4], 4)
     np.testing.assert_allclose(res.colors["color0"][0], y0)  # (x0+1) y0 - x0 y0
     np.testing.assert_allclose(res.colors["color0"][1], x0)
+
+
+def test_derivatives_are_fine_by_default_like_llvmpipe():
+    x, y = quad_grid(4, 4)
+    res = run(derivative_program(), {"v": x * y}, {}, {})
+    # d(xy)/dx along the lane's own row is its own y; d/dy along its own column is its own x
+    np.testing.assert_allclose(res.colors["color0"][0], y)
+    np.testing.assert_allclose(res.colors["color0"][1], x)
 
 
 def test_derivatives_in_divergent_branch_use_passenger_lanes():
@@ -363,3 +371,95 @@ def test_every_alu_op_within_the_precision_bound(name, mode, seed):
     scale = np.maximum(np.abs(want), max(np.abs(a).max() for a in inputs.values()) ** 2 * 4)
     bound = 8 * ulp(scale, "fp32") + (0.5 * ulp(np.abs(want), "fp24") if mode == "fp24" else 0)
     assert np.all(np.abs(got - want) <= bound), name
+
+
+# ---------------------------------------------------------------- work savings and backends
+def test_switching_work_savings_off_changes_nothing_but_time():
+    from smcheck.interp import Skip
+
+    rng = np.random.default_rng(5)
+    n = rng.integers(0, 30, size=(1, 4 * 64)).astype(F32)
+    covered = rng.random(n.shape[1]) < 0.7
+    base = run(counting_loop(), {"n": n}, {}, {}, covered=covered)
+    for skip in (Skip(uncovered=False), Skip(compact=False), Skip(early_exit=False)):
+        other = run(counting_loop(), {"n": n}, {}, {}, covered=covered, skip=skip)
+        np.testing.assert_array_equal(x_of(other), x_of(base))
+        np.testing.assert_array_equal(other.executed, base.executed)
+
+
+def test_unknown_backend_is_a_located_error():
+    with pytest.raises(SmcheckError, match="backend"):
+        run(counting_loop(), {"n": lanes(1, 2, 3, 4)}, {}, {}, backend="cuda")
+
+
+def test_numba_backend_falls_back_to_numpy_and_says_why():
+    res = run(counting_loop(), {"n": lanes(1, 2, 3, 4)}, {}, {}, backend="numba", precision="fp24")
+    assert res.backend == "numpy" and res.fallback_reason
+    np.testing.assert_array_equal(x_of(res), [1, 2, 3, 4])
+
+
+def backend_probe_program():
+    """One program that touches what the compiled backend generates: derivatives and an implicit
+    LOD at the top, per-lane loops with break / continue / return / texkill, a dynamic uniform
+    index, explicit-LOD and nearest fetches, transcendentals, _sat, two outputs and depth."""
+    b = B()
+    uv, n = b.input("uv", 2), b.input("n")
+    ddx = b.op("dsx", uv)
+    lit = b.op("texld", uv, width=4, sampler="mips", dim="2d")
+    acc, i = ir.Local("acc", 4), ir.Local("i", 1)
+    b.store(acc, lit)
+    b.store(i, 0.0)
+
+    def body():
+        cur = b.load(i)
+        b.if_(b.op("sge", cur, n), lambda: b.emit(ir.Break()))
+        b.store(i, b.op("add", cur, 1.0))
+        b.if_(b.op("slt", b.op("frc", b.op("mul", cur, 0.5)), 0.25), lambda: b.emit(ir.Continue()))
+        shifted = b.op("mad", uv, b.op("add", cur, 1.0), ir.Src(ddx, (0, 0)))
+        t = b.op("texldl", shifted, b.op("mul", cur, 0.3), width=4, sampler="mips", dim="2d")
+        b.store(acc, b.op("add", b.load(acc), t))
+        b.if_(b.op("slt", t, -1.0), lambda: b.emit(ir.Return()))  # never: t >= 0
+    b.loop(body)
+    k = b.op("uniform", b.op("mul", n, 0.5), width=2, name="table", register=1)
+    near = b.op("texld", b.op("mul", uv, 3.0), width=4, sampler="tiles", dim="2d")
+    b.op("texkill", b.op("add", ir.Src(near, (0, 1, 2)), -0.9))
+    wave = b.op("vec", b.op("log", b.op("add", n, 0.5)), b.op("pow", b.op("add", n, 0.5), 0.37),
+                b.op("sincos", ir.Src(uv, (0,))), width=4)
+    b.out(b.op("add", b.load(acc), wave, sat=True))
+    b.out(b.op("mad", k, b.op("exp", ir.Src(uv, (1, 1))), ir.Src(b.load(i), (0, 0))), "color1")
+    b.out(b.op("rcp", b.op("add", n, 3.0)), "depth")
+    return b.program("ps_3_0", color0=4, color1=2, depth=1)
+
+
+def probe_inputs(size=16):
+    x, y = quad_grid(size, size)
+    uv = np.stack([x / size, y / size]).astype(F32)
+    n = (np.floor(x * 7 + y * 3) % 13)[None].astype(F32)
+    rng = np.random.default_rng(11)
+    mips = [rng.integers(0, 256, (s, s, 4), dtype=np.uint8) for s in (16, 8, 4, 2, 1)]
+    tiles = rng.integers(0, 256, (4, 4, 4), dtype=np.uint8)
+    textures = {"mips": Texture(mips, lod_model="llvmpipe"),
+                "tiles": Texture([tiles], filter="nearest", wrap="mirror")}
+    uniforms = {"table": np.arange(40, dtype=F32).reshape(10, 4) / 7}
+    covered = rng.random(x.size) < 0.8
+    return {"uv": uv, "n": n}, uniforms, textures, covered
+
+
+@pytest.mark.parametrize("limits", [None, Limits(5, 1 << 20), Limits(255, 60)],
+                         ids=["ps_3_0", "loop-limit", "executed-limit"])
+def test_numba_backend_matches_numpy_bit_for_bit(limits):
+    pytest.importorskip("numba", reason="the numba backend is optional: pip install 'smcheck[fast]'")
+    inputs, uniforms, textures, covered = probe_inputs()
+    program = backend_probe_program()
+    with np.errstate(all="ignore"):
+        want = run(program, inputs, uniforms, textures, covered=covered, limits=limits)
+        got = run(program, inputs, uniforms, textures, covered=covered, limits=limits,
+                  backend="numba")
+    assert got.backend == "numba", got.fallback_reason
+    for target in want.colors:
+        np.testing.assert_array_equal(got.colors[target], want.colors[target])
+    for field in ("depth", "discarded", "executed", "texture_reads", "limit_hit"):
+        np.testing.assert_array_equal(getattr(got, field), getattr(want, field), err_msg=field)
+    assert want.discarded.any() and not want.discarded.all()  # the probe really kills some lanes
+    if limits is not None:
+        assert want.limit_hit.any()

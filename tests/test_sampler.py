@@ -86,12 +86,19 @@ def test_nearest_at_the_borders(wrap, expected):
     np.testing.assert_array_equal(got, expected)
 
 
-def test_rgba8_reads_byte_over_255():
-    img = np.array([[[0, 1, 128, 255]]], np.uint8)
-    tex = Texture([img], filter="nearest")
-    got = tex.sample(lanes([0.5], [0.5]))[:, 0]
+def test_rgba8_reads_byte_times_float32_reciprocal_like_llvmpipe():
+    every_byte = np.arange(256, dtype=np.uint8).reshape(16, 16, 1).repeat(4, axis=2)
+    tex = Texture([every_byte], filter="nearest")
+    s, t = np.meshgrid((np.arange(16) + 0.5) / 16, (np.arange(16) + 0.5) / 16)
+    got = tex.sample(lanes(s.ravel(), t.ravel()))[0]
     assert got.dtype == np.float32
-    np.testing.assert_array_equal(got, np.array([0, 1, 128, 255], F32) / F32(255))
+    byte = np.arange(256, dtype=F32)
+    times_reciprocal = byte * F32(1 / 255)
+    divided = byte / F32(255)
+    np.testing.assert_array_equal(got, times_reciprocal)
+    differ = times_reciprocal != divided
+    assert 100 < np.count_nonzero(differ) < 156  # the rules really differ (126 bytes measured)
+    assert (got[differ] != divided[differ]).all()
 
 
 def test_missing_channels_expand_like_gl_formats():
