@@ -517,10 +517,9 @@ def to_json(report: dict) -> str:
 def write_plots(report: dict, folder: Path) -> list[Path]:
     """error_vs_time.png (RMSE against GPU ms, each technique's Pareto front) and
     error_vs_slots.png (RMSE against static slots, with the ps_2_0 / ps_3_0 limits)."""
-    import matplotlib
+    from .plotting import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     folder.mkdir(parents=True, exist_ok=True)
     surfaces = list(dict.fromkeys(r["surface"] for r in report["rows"]))

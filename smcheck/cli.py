@@ -401,20 +401,26 @@ def cmd_demo(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------- wiring
 def cmd_bench(args: argparse.Namespace) -> int:
     from . import bench
-    from .diagnostics import SmcheckError, format_diagnostic
 
-    try:
-        return bench.main_bench(args)
-    except SmcheckError as exc:
-        for diag in exc.diagnostics:
-            print(format_diagnostic(diag), file=sys.stderr)
-        return EXIT_FAIL
+    return _reporting_errors(bench.main_bench, args)
 
 
 def cmd_stress(args: argparse.Namespace) -> int:
     from . import stress
 
-    return stress.main(args)
+    return _reporting_errors(stress.main, args)
+
+
+def _reporting_errors(command, args: argparse.Namespace) -> int:
+    """Run a sub-command whose user errors arrive as SmcheckError: print them, exit 1."""
+    from .diagnostics import SmcheckError, format_diagnostic
+
+    try:
+        return command(args)
+    except SmcheckError as exc:
+        for diag in exc.diagnostics:
+            print(format_diagnostic(diag), file=sys.stderr)
+        return EXIT_FAIL
 
 
 def build_parser() -> argparse.ArgumentParser:

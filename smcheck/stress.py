@@ -718,10 +718,9 @@ def report_json(results: Sequence[CaseResult]) -> dict:
 # ================================================================ plots (docs/stability.md)
 def write_plots(results: Sequence[CaseResult], folder: Path) -> list[Path]:
     """The three figures of docs/stability.md as small PNGs under ``folder``."""
-    import matplotlib
+    from .plotting import pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     folder.mkdir(parents=True, exist_ok=True)
     written = []
