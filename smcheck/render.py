@@ -14,7 +14,12 @@ quad does not cover (and colour stays NaN where the shader discards).
 ``GALLIVM_PERF=no_aos_sampling`` is set before the context is made (unless the user set
 GALLIVM_PERF): llvmpipe's default 8-bit filtering path differs from exact float filtering by up
 to 139/255 on 2-3% of pixels of a parallax march.  One context, its programs, textures and
-targets are cached for the life of the process.
+targets are cached for the life of the process: programs by their vertex and fragment text,
+textures by their texels (``textures.chain_key``: generator and parameters, or file and
+modification time) with filter and wrap, so scenes that share a texture share its upload.  Only
+the textures the linked program really samples are uploaded.  ``gl_context().stats`` counts
+builds and cache hits; ``gl_context().clear_cache()`` drops programs and textures (to measure
+what a rebuild costs).
 
     >>> result = render_scene(load_scene("shaders/scenes/normal_map.toml"))   # doctest: +SKIP
     >>> result.color.shape, result.covered.mean()                            # doctest: +SKIP
@@ -80,6 +85,15 @@ class _GL:
         self.textures: dict[tuple, Any] = {}
         self.targets: dict[tuple[int, int], tuple] = {}
         self._gl_functions: dict[str, Any] = {}
+        # builds and hits: program_builds / program_hits, texture_uploads / texture_hits
+        self.stats: dict[str, int] = dict.fromkeys(("program_builds", "program_hits", "texture_uploads", "texture_hits"), 0)
+
+    def clear_cache(self) -> None:
+        """Release every cached program and texture (the context and targets stay)."""
+        for handle in [*self.programs.values(), *self.textures.values()]:
+            handle.release()
+        self.programs.clear()
+        self.textures.clear()
 
     def gl_function(self, name: str, restype, *argtypes):
         """A raw GL entry point, for the few settings moderngl does not expose."""
@@ -115,10 +129,25 @@ class _GL:
         return self.targets[key]
 
     def texture(self, spec: TextureSpec):
-        key = (spec.generator, str(spec.path), spec.size, spec.seed, spec.bump_scale, spec.text, spec.filter, spec.wrap)
-        if key not in self.textures:
+        from .textures import chain_key
+
+        key = (chain_key(spec), spec.filter, spec.wrap)
+        if key in self.textures:
+            self.stats["texture_hits"] += 1
+        else:
             self.textures[key] = self._upload(spec)
+            self.stats["texture_uploads"] += 1
         return self.textures[key]
+
+    def program(self, vertex: str, fragment: str):
+        """A linked program, cached by its two sources (raises moderngl.Error)."""
+        key = (vertex, fragment)
+        if key in self.programs:
+            self.stats["program_hits"] += 1
+        else:
+            self.programs[key] = self.ctx.program(vertex_shader=vertex, fragment_shader=fragment)
+            self.stats["program_builds"] += 1
+        return self.programs[key]
 
     def _upload(self, spec: TextureSpec):
         from .textures import texture_chain
@@ -199,21 +228,14 @@ def map_driver_messages(message: str, rewritten: Rewritten, shader_file: str, sc
 
 def _program(gl: _GL, scene: Scene, rewritten: Rewritten, shader_file: str):
     version = "300 es" if rewritten.source_version == "300 es" else "330"
-    key = (vertex_shader(scene.varyings, version), rewritten.text)
-    if key not in gl.programs:
-        try:
-            program = gl.ctx.program(vertex_shader=key[0], fragment_shader=key[1])
-        except gl.mgl.Error as exc:
-            raise SmcheckError(map_driver_messages(str(exc), rewritten, shader_file, scene)) from None
-        gl.programs[key] = program
-    return gl.programs[key]
+    try:
+        return gl.program(vertex_shader(scene.varyings, version), rewritten.text)
+    except gl.mgl.Error as exc:
+        raise SmcheckError(map_driver_messages(str(exc), rewritten, shader_file, scene)) from None
 
 
 def _coverage_program(gl: _GL):
-    key = (vertex_shader({}), COVERAGE_FRAGMENT)
-    if key not in gl.programs:
-        gl.programs[key] = gl.ctx.program(vertex_shader=key[0], fragment_shader=key[1])
-    return gl.programs[key]
+    return gl.program(vertex_shader({}), COVERAGE_FRAGMENT)
 
 
 # ---------------------------------------------------------------- drawing
@@ -262,8 +284,9 @@ def render_scene(
         raise SmcheckError(problems)
     textures = []
     for unit, (name, spec) in enumerate(sorted(scene.textures.items())):
-        if name in program:
-            program[name].value = unit
+        if name not in program:
+            continue  # the driver found the sampler unused: nothing to upload or bind
+        program[name].value = unit
         textures.append((gl.texture(spec), unit))
     fbo, colour, depth, coverage_fbo, coverage = gl.target(scene.width, scene.height)
     vao, buffers = _vertex_array(gl, program, scene)

@@ -7,13 +7,22 @@
    (errors stop the run as located diagnostics; warnings are kept in :attr:`SceneRun.warnings`);
 3. the profile: the caller's, else the scene's ``profile``, else ``budget.select_profile``'s rules
    (comment, folder, ps_3_0);
-4. ``compile.compile_program`` for that profile, without specialisation, i.e. the very program
-   ``smcheck budget`` counts: in ps_2_0 mode that is the unrolled, if-converted fallback;
+4. ``compile.compile_program`` for that profile.  By default without specialisation, i.e. the
+   very program ``smcheck budget`` counts (in ps_2_0 mode the unrolled, if-converted fallback);
+   with ``specialise=True`` the scene's uniforms become constants first
+   (``specialise.scene_constants``), the program ``smcheck budget --scene`` counts in its
+   "specialised" column, so folding and DCE drop what the scene cannot reach;
 5. the precision (ps_3_0: fp32, other profiles: fp24; ``_pp`` results fp16 in both);
-6. textures from ``textures.texture_chain`` for the samplers the compiled program still reads,
-   per-pixel inputs from ``raster.rasterize``, uniforms in the interpreter's register layout;
+6. textures from ``textures.texture_chain`` for the samplers the compiled program still reads
+   (a sampler that specialisation made dead is never generated), with only the mip levels its
+   fetches can reach when a literal LOD bounds them (:func:`mip_levels_needed`), else every
+   level (``SceneSkip(lazy_levels=True)`` builds them on first use instead); per-pixel inputs from
+   ``raster.rasterize`` (only quads with a covered pixel), uniforms in the interpreter's layout;
 7. ``interp.run``, and the per-lane results scattered to images in the ``.npy`` convention
    (float32, row 0 at the top, NaN where the quad does not cover or the shader discarded).
+
+Every saving can be switched off for measurement with ``skip=SceneSkip(...)``
+(``benchmarks/bench_skip.py``); the images and counters are the same either way.
 
     >>> from smcheck.scene import load_scene
     >>> result = run_scene(load_scene("shaders/scenes/normal_map.toml"))   # doctest: +SKIP
@@ -61,11 +70,56 @@ class SceneRun:
     warnings: list[Diagnostic] = field(default_factory=list)
     sources: dict[str, str] = field(default_factory=dict)  # shader texts, for caret excerpts
     seconds: float = 0.0  # interpreter time (not counting the front end)
+    # every colour target the program writes, 'color0'.. -> float32 (H, W, 4) like ``color``
+    # (a narrower output is padded as GL does: missing rgb 0, missing alpha 1)
+    colors: dict[str, np.ndarray] = field(default_factory=dict)
+    depth_output: np.ndarray | None = None  # gl_FragDepth as written (clamped), NaN as colour; None if never written
+    specialised: bool = False  # the program had the scene's uniforms as constants
+    textures_built: dict[str, int] = field(default_factory=dict)  # sampler -> mip levels built for it
+    lanes_run: int = 0  # lanes handed to the interpreter (covered pixels plus quad helpers)
+    timings: dict[str, float] = field(default_factory=dict)  # seconds: compile, raster, textures, interpret
 
     @property
     def limited_pixels(self) -> int:
         """Covered pixels that hit a loop or executed-instruction limit."""
         return int(np.count_nonzero(self.limit_hit))
+
+    def output(self, target: str) -> np.ndarray:
+        """A colour target by name ('color0'..), as an image; KeyError names the ones written."""
+        if target not in self.colors:
+            raise KeyError(f"{target!r} is not written by the shader (written: {', '.join(sorted(self.colors)) or 'none'})")
+        return self.colors[target]
+
+
+@dataclass(frozen=True)
+class SceneSkip:
+    """Work :func:`run_scene` leaves out because the scene does not need it (all on by default).
+    Switch one off to measure what it saves; the images and counters are the same either way.
+
+    ``unread_textures``: build textures only for samplers the (specialised) program reads;
+    ``mip_levels``: a sampler whose every fetch has a literal LOD gets only the levels it reaches;
+    ``lazy_levels`` (off by default): other trilinear samplers build their levels on first fetch,
+    as far as it reaches (measured slower on every shipped scene: the first tiles reach fewer
+    levels than later ones, so the texture is built twice; docs/benchmarks.md);
+    ``uncovered``: rasterise and run only quads with a covered pixel (off: every quad of the image);
+    ``compact`` / ``early_exit``: the interpreter's loop savings (``interp.Skip``).
+    """
+
+    unread_textures: bool = True
+    mip_levels: bool = True
+    lazy_levels: bool = False
+    uncovered: bool = True
+    compact: bool = True
+    early_exit: bool = True
+
+    def interpreter_skip(self):
+        """The matching ``interp.Skip`` (only the fields this interpreter version has)."""
+        from dataclasses import fields
+
+        from . import interp
+
+        known = {f.name for f in fields(interp.Skip)}
+        return interp.Skip(**{k: getattr(self, k) for k in ("uncovered", "compact", "early_exit") if k in known})
 
 
 # ---------------------------------------------------------------- the shader's interface
@@ -81,10 +135,11 @@ def choose_profile(scene: Scene, shader_text: str, explicit: str | None) -> tupl
 
 
 def compile_scene_shader(scene: Scene, *, profile: str | None = None, shader_override: str | Path | None = None,
-                         defines: Mapping[str, str] | None = None):
+                         defines: Mapping[str, str] | None = None, specialise: bool = False):
     """Front end, scene checks and compilation: ``(scene, program, profile, reason, warnings, sources)``.
 
     ``shader_override`` replaces the scene's shader file (its interface is checked the same way).
+    ``specialise`` compiles with the scene's uniform values as constants (docs/specialisation.md).
     Raises :class:`SmcheckError` with every located error.
     """
     from .compile import compile_program
@@ -106,7 +161,12 @@ def compile_scene_shader(scene: Scene, *, profile: str | None = None, shader_ove
     name, reason = choose_profile(scene, text, profile)
     if name not in PROFILE_NAMES:
         raise SmcheckError.at(None, f"{scene.shader_path}: unknown profile '{name}' (known: {', '.join(PROFILE_NAMES)})", "E-profile")
-    program = compile_program(frontend, name)
+    constants = None
+    if specialise:
+        from .specialise import scene_constants
+
+        constants = scene_constants(scene)
+    program = compile_program(frontend, name, constants=constants)
     return scene, program, name, reason, [d for d in sink.items if d.severity != "error"], dict(frontend.sources)
 
 
@@ -118,18 +178,68 @@ def sampled_names(program: ir.Program) -> set[str]:
     return {inst.attrs["sampler"] for inst in ir.instructions(program.body) if inst.op in TEXTURE_OPS}
 
 
-def scene_textures(scene: Scene, names: set[str]) -> dict[str, object]:
-    """``sampler.Texture`` per sampler name, from the same mip chains the GPU uploads."""
-    from .sampler import Texture
-    from .textures import texture_chain
+def scene_textures(scene: Scene, names: set[str], levels: Mapping[str, int | None] | None = None,
+                   lazy: bool = False) -> dict[str, object]:
+    """A texture per sampler name, from the same mip chains the GPU uploads.
+
+    By default every one is a complete ``sampler.Texture`` (shared with earlier runs of the same
+    texture: ``textures.sampler_texture``).  ``levels`` (sampler -> level count or None, from
+    :func:`mip_levels_needed`) limits a trilinear texture to that many levels; with ``lazy`` a
+    None builds its levels as the fetches reach them (``textures.LazyLevelTexture``).  The
+    samples are the same either way.
+    """
+    from .textures import LazyLevelTexture, sampler_texture
 
     textures = {}
     for name in sorted(names):
         spec = scene.textures[name]
-        chain = texture_chain(spec)
-        levels = chain.levels() if spec.needs_mipmaps else [chain.base]
-        textures[name] = Texture(levels, "2d", spec.filter, spec.wrap, lod_model=LOD_MODEL)
+        count = (levels or {}).get(name)
+        if spec.needs_mipmaps and (count is not None or lazy):
+            textures[name] = LazyLevelTexture(spec, LOD_MODEL, count)
+        else:
+            textures[name] = sampler_texture(spec, None, LOD_MODEL)
     return textures
+
+
+def _constant_scalar(src: ir.Src) -> float | None:
+    """The first component of a literal operand, with its modifiers; None for a Value."""
+    if not isinstance(src.ref, ir.Const):
+        return None
+    value = src.ref.values[src.components[0]]
+    value = abs(value) if src.abs else value
+    return -value if src.neg else value
+
+
+def mip_levels_needed(program: ir.Program, chain_levels: Mapping[str, int]) -> dict[str, int | None]:
+    """Per sampler: how many mip levels (from 0) its fetches can read, when every fetch of it
+    is a ``texldl`` with a literal LOD (``textureLod(s, uv, 2.0)``); None when a fetch's LOD is
+    only known at run time (implicit, gradients, bias, a computed LOD).
+
+    A constant λ reads levels ⌊λ⌋ and ⌊λ⌋ + 1 (the sampler clamps λ to the top level, so the
+    texture must reach past λ for the clamp not to bite); a little margin covers the rounding
+    of the literal to the working precision.
+
+        >>> b = ir.Block(); v = ir.Value(4)
+        >>> b.items.append(ir.Inst("texldl", [ir.const(0.5, 0.5), ir.const(1.0)], v, attrs={"sampler": "s"}))
+        >>> mip_levels_needed(ir.Program(b), {"s": 9})
+        {'s': 3}
+    """
+    from .ops import TEXTURE_OPS
+    from .textures import LazyLevelTexture
+
+    needed: dict[str, int | None] = {}
+    for inst in ir.instructions(program.body):
+        if inst.op not in TEXTURE_OPS:
+            continue
+        name = inst.attrs["sampler"]
+        lod = _constant_scalar(inst.args[1]) if inst.op == "texldl" else None
+        if lod is None or not np.isfinite(lod) or name in needed and needed[name] is None:
+            needed[name] = None
+            continue
+        top = chain_levels.get(name, 1) - 1
+        reach = int(np.floor(min(max(lod, 0.0), top) + LazyLevelTexture.LEVEL_MARGIN)) + 2
+        needed[name] = min(max(needed.get(name) or 0, reach), top + 1)
+    return needed
 
 
 def uniform_registers(program: ir.Program, values: Mapping[str, object]) -> dict[str, np.ndarray]:
@@ -180,39 +290,105 @@ def program_inputs(program: ir.Program, scene: Scene, lanes) -> dict[str, np.nda
 
 # ---------------------------------------------------------------- the whole pipeline
 def run_scene(scene: Scene, *, profile: str | None = None, precision: str | None = None,
-              shader_override: str | Path | None = None, defines: Mapping[str, str] | None = None) -> SceneRun:
-    """Run ``scene``'s shader in the interpreter; see the module docstring for the steps."""
+              shader_override: str | Path | None = None, defines: Mapping[str, str] | None = None,
+              specialise: bool = False, skip: SceneSkip | None = None) -> SceneRun:
+    """Run ``scene``'s shader in the interpreter; see the module docstring for the steps.
+
+    ``specialise=False`` (the default) runs the generic program, the one ``smcheck budget``
+    counts; ``specialise=True`` the scene-specialised one (``smcheck budget --scene``'s second
+    column).  ``skip`` switches savings off for measurement (:class:`SceneSkip`).
+    """
     from . import interp
     from .raster import rasterize
+    from .textures import texture_chain
 
     if precision is not None and precision not in PRECISIONS:
         raise SmcheckError.at(None, f"unknown precision '{precision}' (known: {', '.join(PRECISIONS)})", "E-usage")
+    skip = skip or SceneSkip()
+    clock = _Clock()
     scene, program, name, reason, warnings, sources = compile_scene_shader(
-        scene, profile=profile, shader_override=shader_override, defines=defines)
+        scene, profile=profile, shader_override=shader_override, defines=defines, specialise=specialise)
+    clock.lap("compile")
     mode = precision or DEFAULT_PRECISION[name]
-    lanes = rasterize(scene)
-    samplers = scene_textures(scene, sampled_names(program))
-    start = time.perf_counter()
+    lanes = rasterize(scene) if skip.uncovered else rasterize_every_quad(scene)
+    clock.lap("raster")
+    names = sampled_names(program) if skip.unread_textures else set(scene.textures)
+    levels = None
+    if skip.mip_levels:
+        levels = mip_levels_needed(program, {n: texture_chain(scene.textures[n]).count for n in names})
+    samplers = scene_textures(scene, names, levels, lazy=skip.lazy_levels)
+    clock.lap("textures")
     with np.errstate(all="ignore"):  # 1/0 = inf and 0*inf = nan are shader semantics, not warnings
         result = interp.run(program, program_inputs(program, scene, lanes), uniform_registers(program, scene.uniforms),
-                            samplers, precision=mode, covered=lanes.covered, derivatives=DERIVATIVES)
-    seconds = time.perf_counter() - start
-    return _images(result, lanes, scene, name, reason, mode, program, warnings, sources, seconds)
+                            samplers, precision=mode, covered=lanes.covered, derivatives=DERIVATIVES,
+                            skip=skip.interpreter_skip())
+    clock.lap("interpret")
+    run = _images(result, lanes, scene, name, reason, mode, program, warnings, sources, clock.laps["interpret"])
+    run.specialised = specialise
+    run.textures_built = {n: _levels_built(t) for n, t in samplers.items()}
+    run.lanes_run = lanes.count
+    run.timings = clock.laps
+    return run
+
+
+class _Clock:
+    """Seconds per named stage, measured back to back."""
+
+    def __init__(self) -> None:
+        self.laps: dict[str, float] = {}
+        self._last = time.perf_counter()
+
+    def lap(self, name: str) -> None:
+        now = time.perf_counter()
+        self.laps[name] = now - self._last
+        self._last = now
+
+
+def _levels_built(texture) -> int:
+    if hasattr(type(texture), "levels_reached"):  # a LazyLevelTexture (never asks for the full build)
+        return texture.levels_built
+    return int(texture.max_level) + 1
+
+
+def rasterize_every_quad(scene: Scene):
+    """``raster.rasterize`` without its quad culling: every 2×2 quad of the image, the pixels
+    off the quad as helper lanes.  Only for measuring what the culling saves
+    (``SceneSkip(uncovered=False)``); the covered lanes are exactly ``rasterize``'s."""
+    from .raster import PixelLanes, rasterize
+
+    culled = rasterize(scene)
+    quads_x, quads_y = (scene.width + 1) // 2, (scene.height + 1) // 2
+    x, y = np.meshgrid(np.arange(0, scene.width, 2), np.arange(0, scene.height, 2), indexing="xy")
+    x = (x.ravel()[:, None] + np.array([0, 1, 0, 1])).ravel()
+    y = (y.ravel()[:, None] + np.array([0, 0, 1, 1])).ravel()
+    # where each culled lane sits among all quads (quads row by row from the bottom, as raster.py)
+    culled_x, culled_y = culled.cols, scene.height - 1 - culled.rows
+    slot = ((culled_y // 2) * quads_x + culled_x // 2) * 4 + (culled_x % 2) + 2 * (culled_y % 2)
+    # quads the culling dropped repeat the first kept quad's inputs: they cost a typical quad's
+    # time, and their outputs are dropped as helper lanes' are
+    source = np.tile(np.arange(4), quads_x * quads_y)
+    source[slot] = np.arange(culled.count)
+    covered = np.zeros(source.size, bool)
+    covered[slot] = culled.covered
+    return PixelLanes(
+        width=scene.width, height=scene.height,
+        attributes={k: v[source] for k, v in culled.attributes.items()},
+        frag_coord=culled.frag_coord[source], covered=covered,
+        rows=scene.height - 1 - y, cols=x,
+    )
 
 
 def _images(result, lanes, scene, profile, reason, mode, program, warnings, sources, seconds) -> SceneRun:
-    n = lanes.count
     shown = lanes.covered & ~result.discarded
-    color = np.zeros((n, 4), np.float32)
-    color[:, 3] = 1.0
-    if "color0" in result.colors:
-        values = result.colors["color0"]
-        color[:, : values.shape[0]] = values[:4].T
-    color[~shown] = np.nan
+    colors = {target: lanes.to_image(_rgba(values, shown)) for target, values in sorted(result.colors.items())}
+    color = colors["color0"] if "color0" in colors else lanes.to_image(_rgba(None, shown, lanes.count))
+    written = None
+    if result.depth is not None:
+        written = lanes.to_image(np.where(shown, result.depth, np.nan).astype(np.float32))
     depth = result.depth if result.depth is not None else lanes.frag_coord[:, 2]
     depth = np.where(shown, depth, np.nan).astype(np.float32)
     return SceneRun(
-        color=lanes.to_image(color),
+        color=color,
         depth=lanes.to_image(depth),
         executed=lanes.to_image(result.executed.astype(np.float32)),
         texture_reads=lanes.to_image(result.texture_reads.astype(np.float32)),
@@ -226,7 +402,21 @@ def _images(result, lanes, scene, profile, reason, mode, program, warnings, sour
         warnings=warnings,
         sources=sources,
         seconds=seconds,
+        colors=colors,
+        depth_output=written,
     )
+
+
+def _rgba(values, shown, count=None) -> np.ndarray:
+    """Per-lane RGBA float32 of one colour output ``(width, lanes)``: missing rgb 0, missing
+    alpha 1 (GL's rule for narrower outputs), NaN where the pixel is not shown."""
+    n = values.shape[1] if values is not None else count
+    rgba = np.zeros((n, 4), np.float32)
+    rgba[:, 3] = 1.0
+    if values is not None:
+        rgba[:, : min(4, values.shape[0])] = values[:4].T
+    rgba[~shown] = np.nan
+    return rgba
 
 
 def with_resolution(scene: Scene, width: int, height: int | None = None) -> Scene:

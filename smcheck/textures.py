@@ -268,17 +268,143 @@ def load_image(path: str | Path) -> np.ndarray:
 _CHAINS: dict[tuple, MipChain] = {}
 
 
-def texture_chain(spec) -> MipChain:
-    """The (lazy) mip chain of a scene's ``[textures.NAME]`` table (a scene.TextureSpec), cached.
-
-    Image files are keyed by path and modification time, so an edited PNG is reloaded.
-    """
+def chain_key(spec) -> tuple:
+    """What identifies a texture's texels: the generator and its parameters, or the image file
+    with its modification time (so an edited PNG counts as a new texture)."""
     if spec.path is not None:
         path = Path(spec.path)
-        key: tuple = ("file", str(path), path.stat().st_mtime_ns)
-    else:
-        key = ("gen", spec.generator, spec.size, spec.seed, spec.bump_scale, spec.text)
+        return ("file", str(path), path.stat().st_mtime_ns)
+    return ("gen", spec.generator, spec.size, spec.seed, spec.bump_scale, spec.text)
+
+
+def texture_chain(spec) -> MipChain:
+    """The (lazy) mip chain of a scene's ``[textures.NAME]`` table (a scene.TextureSpec), cached
+    by :func:`chain_key`; scenes that share a texture share its chain and its built levels."""
+    key = chain_key(spec)
     if key not in _CHAINS:
-        base = load_image(path) if spec.path is not None else generate(spec.generator, spec.size, spec.seed, spec.bump_scale, spec.text)
+        base = load_image(spec.path) if spec.path is not None else generate(spec.generator, spec.size, spec.seed, spec.bump_scale, spec.text)
         _CHAINS[key] = MipChain(base)
     return _CHAINS[key]
+
+
+def clear_caches() -> None:
+    """Forget every generated texture, mip chain and sampler table (benchmarks measure cold
+    builds with it)."""
+    _CHAINS.clear()
+    _SAMPLER_TEXTURES.clear()
+    generate.cache_clear()
+
+
+# ---------------------------------------------------------------- the interpreter's textures
+# sampler.Texture per (chain key, filter, wrap, LOD model): its float32 tables and footprint rows
+# cost about as much to build as a cheap shader's whole run, so runs of the same texture share
+# them.  Each entry holds the most levels asked for so far (more levels than a fetch reaches
+# give the same samples).  A few entries only: a 256² footprint table is about 5 MiB.
+_SAMPLER_TEXTURES: dict[tuple, object] = {}
+SAMPLER_CACHE_SIZE = 8
+
+
+def sampler_texture(spec, levels: int | None = None, lod_model: str = "exact"):
+    """The interpreter's ``sampler.Texture`` for a scene texture, with at least ``levels`` mip
+    levels (all by default; non-trilinear filters read level 0 only), cached."""
+    from .sampler import Texture
+
+    chain = texture_chain(spec)
+    wanted = chain.count if spec.needs_mipmaps and levels is None else (max(1, min(levels, chain.count)) if spec.needs_mipmaps else 1)
+    key = (chain_key(spec), spec.filter, spec.wrap, lod_model)
+    cached = _SAMPLER_TEXTURES.pop(key, None)
+    if cached is None or cached.max_level + 1 < wanted:
+        cached = Texture(chain.levels(wanted), "2d", spec.filter, spec.wrap, lod_model=lod_model)
+    _SAMPLER_TEXTURES[key] = cached  # most recently used last
+    while len(_SAMPLER_TEXTURES) > SAMPLER_CACHE_SIZE:
+        _SAMPLER_TEXTURES.pop(next(iter(_SAMPLER_TEXTURES)))
+    return cached
+
+
+# ---------------------------------------------------------------- sampling only what is reached
+class LazyLevelTexture:
+    """The interpreter's texture for a trilinear scene texture, built on its first fetch with
+    only the mip levels that fetch reaches (other filters read level 0 alone anyway).
+
+    ``sample`` finds the deepest level its lanes' LOD selects (the sampler's rule: λ clamped to
+    the chain, plus the next level that trilinear blends in).  The first fetch builds that many
+    levels; a later fetch that reaches further builds the whole chain, so a texture is built at
+    most twice.  Fetches within the levels built see exactly what the full texture gives: the
+    sampler only clamps λ to its top level, and λ never reaches it.  Any other attribute (the
+    numba backend's tables, ``width_i``, …) builds the whole chain first, so readers of the
+    sampler's internals stay exact.
+
+        >>> from types import SimpleNamespace
+        >>> spec = SimpleNamespace(path=None, generator="checker", size=8, seed=1, bump_scale=0.05,
+        ...                        text=None, filter="trilinear", wrap="repeat", needs_mipmaps=True)
+        >>> tex = LazyLevelTexture(spec)
+        >>> tex.levels_built
+        0
+        >>> _ = tex.sample(np.zeros((2, 4), np.float32), lod=np.full(4, 1.0, np.float32))
+        >>> tex.levels_built, tex.chain.count    # λ = 1 blends levels 1 and 2; 3 of 4 built
+        (3, 4)
+    """
+
+    # Margin on λ before rounding to a level, so float32 / float64 differences between this
+    # check and the sampler's own λ can never select a level that is not built.
+    LEVEL_MARGIN = 1e-3
+
+    def __init__(self, spec, lod_model: str = "exact", levels: int | None = None):
+        self.spec, self.lod_model = spec, lod_model
+        self.chain = texture_chain(spec)
+        self.dim, self.filter, self.wrap = "2d", spec.filter, spec.wrap
+        self.mipmapped = spec.needs_mipmaps
+        base = self.chain.base
+        self._scale = np.array([base.shape[1], base.shape[0]], np.float64)  # width, height in texels
+        self._texture = None
+        self.levels_built = 0
+        self.builds = 0
+        if levels is not None:
+            self._build(levels)
+
+    def _build(self, levels: int) -> None:
+        self._texture = sampler_texture(self.spec, levels, self.lod_model)
+        self.levels_built = self._texture.max_level + 1
+        self.builds += 1
+
+    @property
+    def complete(self) -> bool:
+        return self._texture is not None and (not self.mipmapped or self.levels_built == self.chain.count)
+
+    def levels_reached(self, coords, *, lod=None, ddx=None, ddy=None, bias=None) -> int:
+        """How many levels (from 0) a fetch with these arguments may read."""
+        if not self.mipmapped:
+            return 1
+        if lod is not None:
+            lam = np.asarray(lod, np.float64)
+        elif ddx is not None and ddy is not None:
+            lam = self._implicit_lod(np.asarray(ddx, np.float64), np.asarray(ddy, np.float64))
+        else:
+            lam = np.zeros(1)
+        if bias is not None:
+            lam = lam + np.asarray(bias, np.float64)
+        top = self.chain.count - 1
+        deepest = float(np.max(np.fmin(np.fmax(lam, 0.0), top), initial=0.0))
+        return int(np.floor(deepest + self.LEVEL_MARGIN)) + 2
+
+    def _implicit_lod(self, ddx, ddy):
+        """log2 ρ (GL eq. 8.7) in float64; llvmpipe's fast log2 lies below it, so it bounds both."""
+        rho2 = np.maximum(((ddx[:2].T * self._scale) ** 2).sum(axis=-1), ((ddy[:2].T * self._scale) ** 2).sum(axis=-1))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return 0.5 * np.log2(rho2)
+
+    def sample(self, coords, *, lod=None, ddx=None, ddy=None, bias=None):
+        if not self.complete:
+            reached = self.levels_reached(coords, lod=lod, ddx=ddx, ddy=ddy, bias=bias)
+            if self._texture is None:
+                self._build(reached)
+            elif reached > self.levels_built:
+                self._build(self.chain.count)
+        return self._texture.sample(coords, lod=lod, ddx=ddx, ddy=ddy, bias=bias)
+
+    def __getattr__(self, name: str):
+        if name.startswith("__") or name in ("_texture", "spec", "chain"):  # copy probes; half-built object
+            raise AttributeError(name)
+        if not self.complete:
+            self._build(self.chain.count)
+        return getattr(self._texture, name)
