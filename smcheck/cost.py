@@ -517,8 +517,9 @@ def _counter_items(loop: ir.Loop, producers: dict[int, ir.Inst]) -> set[int]:
     if step is None:
         return set()
     free = {id(load), id(compare), id(exit_if)}
-    body_reads = [i for i in ir.walk(loop.body) if isinstance(i, ir.Inst) and i.op in ("load", "store")
-                  and i.attrs.get("local") is counter and i is not load]
+    body_reads = [i for i in ir.walk(loop.body) if isinstance(i, ir.Inst) and i is not load and i is not compare
+                  and (i.op in ("load", "store") and i.attrs.get("local") is counter
+                       or any(a.ref is load.result for a in i.args))]  # mem2reg reuses the test's load
     if not body_reads:
         free |= {id(i) for i in step}
     return free

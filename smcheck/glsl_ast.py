@@ -322,6 +322,25 @@ class DoWhile(Stmt):
 
 
 @dataclass(frozen=True)
+class Switch(Stmt):
+    """``switch (selector) { case 0: ... break; default: ... }`` (GLSL 1.30 / ES 3.00).
+
+    ``body`` is the statement list as written, with the :class:`CaseLabel` statements among the
+    others (execution falls through from one label's statements into the next).
+    """
+
+    selector: Expr
+    body: tuple[Stmt, ...]
+
+
+@dataclass(frozen=True)
+class CaseLabel(Stmt):
+    """``case value:`` or, when ``value`` is None, ``default:``; only directly in a Switch body."""
+
+    value: Expr | None = None
+
+
+@dataclass(frozen=True)
 class Break(Stmt):
     pass
 

@@ -188,12 +188,13 @@ class _Lowerer:
     def declare_uniform(self, name: str, ty: Type) -> None:
         if ty.is_sampler:
             self.program.samplers[name] = ir.SamplerInfo(name, _DIMS[ty.kind])
+        elif ty.is_array and ty.element().kind == "struct":
+            # one register file, element after element, each leaf in registers of its own (as
+            # fxc lays out "lights c0 48"), so a run-time index can address it
+            self.program.uniforms[name] = ir.UniformInfo(name, 4, _registers(ty), ty.array)
         elif ty.kind == "struct":
             for fname, fty in ty.struct.fields:
                 self.declare_uniform(f"{name}.{fname}", fty)
-        elif ty.is_array and ty.element().kind == "struct":
-            for i in range(ty.array):
-                self.declare_uniform(f"{name}[{i}]", ty.element())
         else:
             element = ty.element()
             self.program.uniforms[name] = ir.UniformInfo(name, element.rows, element.cols * (ty.array or 1), ty.array)
@@ -384,6 +385,8 @@ class _Lowerer:
             self.emit("texkill", (const_src([-1.0]),), None)
         elif isinstance(s, A.Return):
             self.return_stmt(s)
+        elif isinstance(s, A.Switch):
+            self.switch_stmt(s)
         else:
             raise self.fail(f"unsupported statement {type(s).__name__}", s)
 
@@ -456,6 +459,77 @@ class _Lowerer:
         if frame is not None and frame.flag is not None and self.loop_depth >= frame.base_depth:
             flag = self.emit("load", (), 1, local=frame.flag)
             self.block.items.append(ir.If(flag, Block([ir.Break(loop.span)]), Block(), loop.span))
+
+    def switch_stmt(self, s: A.Switch) -> None:
+        """A switch becomes an if-chain on the selector, as fxc compiles it.
+
+        When every case ends in its one ``break`` (no fallthrough, no other way out)::
+
+            switch (b) { case 0: x = .2; break; case 1: case 2: x = .5; break; default: x = 1.; }
+            ->  if (b == 0) {x = .2} else if (b == 1 || b == 2) {x = .5} else {x = 1.}
+
+        Otherwise the body runs inside a loop-once that ``break`` leaves, and a case runs when its
+        label matches or the case before it fell through (a flag local).
+        """
+        selector = self.scalar(self.rvalue(s.selector))
+        cases = _switch_cases(s)
+        if _breaks_only_at_case_ends(cases):
+            self.switch_chain(selector, cases, s)
+        else:
+            self.switch_fallthrough(selector, cases, s)
+
+    def case_matches(self, selector: Src, case: "_Case", every_value: list[float]) -> Src:
+        """1.0 when ``selector`` is one of the case's labels (default: none of the switch's)."""
+        values = every_value if case.is_default else case.values
+        hit = None
+        for v in values:
+            eq = self.emit("seq", (selector, const_src([v])), 1)
+            hit = eq if hit is None else self.emit("max", (hit, eq), 1)
+        if hit is None:  # default of a switch with no case labels
+            return const_src([1.0])
+        return self.emit("add", (negate(hit), const_src([1.0])), 1) if case.is_default else hit
+
+    def switch_chain(self, selector: Src, cases: list["_Case"], s: A.Switch) -> None:
+        default = next((c for c in cases if c.is_default), None)
+        chain = [c for c in cases if not c.is_default]
+        otherwise = self.nested(lambda: self.case_body(default)) if default is not None else Block()
+        every_value = [v for c in cases for v in c.values]
+        for case in reversed(chain):  # built inside out: the first case is the outermost If
+            then = self.nested(lambda: self.case_body(case))
+            items = self.nested(lambda: self.block.items.append(
+                ir.If(self.case_matches(selector, case, every_value), then, otherwise, case.span)))
+            otherwise = items
+        self.span = s.span
+        self.block.items.extend(otherwise.items)
+
+    def case_body(self, case: "_Case") -> None:
+        for stmt in case.stmts:
+            if not isinstance(stmt, A.Break):
+                self.stmt(stmt)
+
+    def switch_fallthrough(self, selector: Src, cases: list["_Case"], s: A.Switch) -> None:
+        for stmt in _nodes(s):
+            if isinstance(stmt, A.Continue) and _binds_to_switch(s, stmt):
+                raise self.fail("'continue' inside a switch whose cases fall through is not supported by "
+                                "smcheck (only switches whose every case ends in 'break')", stmt)
+        fell = self.new_local("switch.fell", 1)
+        every_value = [v for c in cases for v in c.values]
+        self.block.items.append(Inst("store", (const_src([0.0]),), None, attrs={"local": fell}, span=s.span))
+
+        def body():
+            for i, case in enumerate(cases):
+                self.span = case.span
+                run = self.case_matches(selector, case, every_value)
+                if i > 0:
+                    run = self.emit("max", (run, self.emit("load", (), 1, local=fell)), 1)
+                then = self.nested(lambda: (
+                    self.block.items.append(Inst("store", (const_src([1.0]),), None, attrs={"local": fell},
+                                                 span=case.span)),
+                    [self.stmt(x) for x in case.stmts]))
+                self.block.items.append(ir.If(run, then, Block(), case.span))
+            self.block.items.append(ir.Break(s.span))
+
+        self.loop(ir.Loop(Block(), Block(), None, 1, s.span), body, lambda: None)
 
     def return_stmt(self, s: A.Return) -> None:
         frame = self.frames[-1]
@@ -633,16 +707,42 @@ class _Lowerer:
         return self.cached(("input", sym.name), lambda: self.emit("input", (), sym.type.rows, name=sym.name))
 
     def uniform_value(self, name: str, ty: Type, register: int = 0) -> RValue:
+        if ty.is_array and ty.element().kind == "struct":
+            return self.uniform_tree(name, ty, 0, None)
         if ty.kind == "struct":
             return {f: self.uniform_value(f"{name}.{f}", fty) for f, fty in ty.struct.fields}
-        if ty.is_array and ty.element().kind == "struct":
-            return [self.uniform_value(f"{name}[{i}]", ty.element()) for i in range(ty.array)]
         if ty.is_array:
             element = ty.element()
             return [self.uniform_value(name, element, i * element.cols) for i in range(ty.array)]
         if ty.is_matrix:
             return Mat([self.uniform_register(name, register + c, ty.rows) for c in range(ty.cols)])
         return self.uniform_register(name, register, ty.rows)
+
+    def uniform_tree(self, name: str, ty: Type, register: int, index: Src | None) -> RValue:
+        """The value tree of a piece of a struct-array uniform starting at ``register``, plus the
+        run-time register offset ``index`` when there is one."""
+        if ty.is_array:
+            element = ty.element()
+            step = _registers(element)
+            return [self.uniform_tree(name, element, register + i * step, index) for i in range(ty.array)]
+        if ty.kind == "struct":
+            tree, offset = {}, register
+            for fname, fty in ty.struct.fields:
+                tree[fname] = self.uniform_tree(name, fty, offset, index)
+                offset += _registers(fty)
+            return tree
+
+        def column(r: int) -> Src:  # registers are read whole (the table's width), then narrowed
+            width = self.program.uniforms[name].width
+            if index is None:
+                whole = self.uniform_register(name, r, width)
+            else:
+                whole = self.emit("uniform", (index,), width, name=name, register=r)
+            return whole if ty.rows == width else make_src(whole.ref, tuple(range(ty.rows)))
+
+        if ty.is_matrix:
+            return Mat([column(register + c) for c in range(ty.cols)])
+        return column(register)
 
     def uniform_register(self, name: str, register: int, width: int) -> Src:
         return self.cached(("uniform", name, register),
@@ -655,11 +755,15 @@ class _Lowerer:
         if dynamic and isinstance(e.base, A.Name) and e.base.ref.kind == "uniform" and base_ty.is_array:
             element = base_ty.element()
             if element.kind == "struct":
-                raise self.fail("dynamic indexing of a struct array is not supported", e)
+                return self.uniform_tree(e.base.ref.name, element, 0,
+                                         self.scaled_index(index, _registers(element), 0))
             reg = self.scaled_index(index, element.cols, 0)
             cols = [self.emit("uniform", (reg if c == 0 else self.scaled_index(reg, 1, c),), element.rows,
                               name=e.base.ref.name, register=0) for c in range(element.cols)]
             return Mat(cols) if element.is_matrix else cols[0]
+        if dynamic and isinstance(e.base, A.Name) and e.base.ref.kind == "uniform" and base_ty.is_matrix:
+            # m[k] of a uniform matrix: its column registers at a run-time offset
+            return self.emit("uniform", (index,), base_ty.rows, name=e.base.ref.name, register=0)
         if dynamic and isinstance(e.base, A.Name) and not base_ty.is_vector:
             place = self.storage.get(_key(e.base.ref)) or self.symbol_storage(e.base.ref, e.base)
             if isinstance(place, ArrPlace):
@@ -670,6 +774,8 @@ class _Lowerer:
         if dynamic:
             if isinstance(base, Src):
                 return self.dynamic_component(base, index)
+            if isinstance(base, Mat):
+                return self.dynamic_column(base, index)
             raise self.fail("dynamic indexing of this expression is not supported", e)
         i = int(const_values(index)[0])
         if isinstance(base, Mat):
@@ -677,6 +783,14 @@ class _Lowerer:
         if isinstance(base, list):
             return base[i]
         return compose(Src(Value(base.width), (i,)), base)
+
+    def dynamic_column(self, m: Mat, index: Src) -> Src:
+        """``m[i]`` of a computed matrix with ``i`` unknown: selects over the columns."""
+        result = m.cols[0]
+        for k in range(1, len(m.cols)):
+            hit = self.emit("sge", (index, const_src([k - 0.5])), 1)
+            result = self.select(hit, m.cols[k], result)
+        return result
 
     def dynamic_component(self, vector: Src, index: Src) -> Src:
         """``v[i]`` with ``i`` unknown: a chain of selects (compare the index with each position)."""
@@ -941,6 +1055,15 @@ def _key(sym: A.Symbol):
     return ("builtin", sym.name) if sym.kind == "builtin" else sym
 
 
+def _registers(ty: Type) -> int:
+    """The vec4 constant registers a uniform of ``ty`` takes (a struct: each leaf its own)."""
+    if ty.is_array:
+        return ty.array * _registers(ty.element())
+    if ty.kind == "struct":
+        return sum(_registers(fty) for _, fty in ty.struct.fields)
+    return ty.cols if ty.is_matrix else 1
+
+
 def _width(ty: Type, node) -> int:
     if not (ty.is_scalar or ty.is_vector):
         raise SmcheckError.at(node.span, f"varyings of type {ty} are not supported", code="E-unsupported")
@@ -1123,12 +1246,70 @@ def _contains_loop(node: A.Node, seen: set | None = None) -> bool:
 
 
 def _can_leave(body: A.Stmt) -> bool:
-    """A break / return in the loop itself (not in a nested loop) can end it early."""
+    """A break / return in the loop itself (not in a nested loop or switch) can end it early."""
     if isinstance(body, (A.Break, A.Return)):
         return True
-    if isinstance(body, (A.For, A.While, A.DoWhile)):
+    if isinstance(body, (A.For, A.While, A.DoWhile, A.Switch)):
         return any(isinstance(n, A.Return) for n in _nodes(body))
     return any(_can_leave(c) for c in _children(body) if isinstance(c, A.Stmt))
+
+
+@dataclass
+class _Case:
+    """The statements after one run of adjacent labels of a switch (``case 1: case 2: ...``)."""
+
+    span: Span
+    values: list[float]
+    is_default: bool
+    stmts: list[A.Stmt]
+
+
+def _switch_cases(s: A.Switch) -> list[_Case]:
+    cases: list[_Case] = []
+    for stmt in s.body:
+        if isinstance(stmt, A.CaseLabel):
+            if not cases or cases[-1].stmts:
+                cases.append(_Case(stmt.span, [], False, []))
+            if stmt.value is None:
+                cases[-1].is_default = True
+            else:
+                cases[-1].values.append(_ast_const(stmt.value))
+        elif cases:
+            cases[-1].stmts.append(stmt)
+    return cases
+
+
+def _breaks_only_at_case_ends(cases: list[_Case]) -> bool:
+    """Every case but the last ends in ``break`` (or another jump) and none breaks anywhere else."""
+    for i, case in enumerate(cases):
+        ends_in_break = bool(case.stmts) and isinstance(case.stmts[-1], A.Break)
+        jumps = bool(case.stmts) and isinstance(case.stmts[-1], (A.Break, A.Return, A.Continue))
+        if not jumps and i < len(cases) - 1:
+            return False
+        inner = case.stmts[:-1] if ends_in_break else case.stmts
+        if any(_leaves_switch(x) for x in inner):
+            return False
+    return True
+
+
+def _leaves_switch(stmt: A.Stmt) -> bool:
+    """A ``break`` in ``stmt`` that would leave the enclosing switch."""
+    if isinstance(stmt, A.Break):
+        return True
+    if isinstance(stmt, (A.For, A.While, A.DoWhile, A.Switch)):
+        return False
+    return any(_leaves_switch(c) for c in _children(stmt) if isinstance(c, A.Stmt))
+
+
+def _binds_to_switch(s: A.Switch, target: A.Continue) -> bool:
+    """``target`` is a continue in ``s`` that no loop inside ``s`` takes first."""
+    def search(node) -> bool:
+        if node is target:
+            return True
+        if isinstance(node, (A.For, A.While, A.DoWhile)):
+            return False
+        return any(search(c) for c in _children(node))
+    return any(search(x) for x in s.body)
 
 
 def _has_early_return(body: A.Block) -> bool:

@@ -440,7 +440,7 @@ class _AstBuilder(Transformer):
         super().__init__()
         self.pre = pre
         self.diagnostics: list[Diagnostic] = []
-        self._loose_case_labels: list[Span] = []
+        self._loose_case_labels: list[A.CaseLabel] = []
 
     # -- helpers
     def _span(self, meta) -> Span:
@@ -465,8 +465,8 @@ class _AstBuilder(Transformer):
 
     # -- top level
     def start(self, meta, children):
-        for span in self._loose_case_labels:
-            self._error(span, "'case' or 'default' label outside a switch statement", "E-syntax")
+        for label in self._loose_case_labels:
+            self._error(label.span, "'case' or 'default' label outside a switch statement", "E-syntax")
         return [d for d in children if d is not None]
 
     def empty_declaration(self, meta, children):
@@ -708,18 +708,27 @@ class _AstBuilder(Transformer):
     def return_statement(self, meta, children):
         return A.Return(self._span(meta), children[0])
 
-    # glsl_ast has no Switch / Case nodes yet: parse them so the message is clear, then drop them.
-    # Labels are seen before their switch (bottom-up), so they wait in ``_loose_case_labels``.
+    # Labels are built before their switch (bottom-up), so they wait in ``_loose_case_labels``;
+    # the switch claims the ones inside it, and a label nested deeper than its body is an error.
     def switch_statement(self, meta, children):
+        selector, block = children
         span = self._span(meta)
-        self._error(span, "'switch' statements are not supported by smcheck yet", "E-unsupported")
-        self._loose_case_labels = [c for c in self._loose_case_labels if not _inside(c, span)]
-        return A.ExprStmt(span, None)
+        if not self._version_allows(130, 300):
+            self._error(span, f"'switch' statements require GLSL 1.30 or GLSL ES 3.00 (this is {self._language()})",
+                        "E-version")
+        direct = {id(s) for s in block.stmts if isinstance(s, A.CaseLabel)}
+        mine = [c for c in self._loose_case_labels if _inside(c.span, span)]
+        for label in mine:
+            if id(label) not in direct:
+                self._error(label.span, "'case' and 'default' labels must be directly inside the switch body, "
+                                        "not nested in another statement", "E-syntax")
+        self._loose_case_labels = [c for c in self._loose_case_labels if not _inside(c.span, span)]
+        return A.Switch(span, selector, block.stmts)
 
     def case_label(self, meta, children):
-        span = self._span(meta)
-        self._loose_case_labels.append(span)
-        return A.ExprStmt(span, None)
+        label = A.CaseLabel(self._span(meta), children[0] if children else None)
+        self._loose_case_labels.append(label)
+        return label
 
     # -- expressions
     def sequence(self, meta, children):

@@ -155,6 +155,7 @@ class _Checker:
         self.precisions: list[dict[str, str]] = [dict(ES_DEFAULT_PRECISION) if self.es else {}]
         self.return_type: Type | None = None
         self.loop_depth = 0
+        self.switch_depth = 0  # switches enclosing the statement being checked ('break' may leave them)
         self.const_params: set[int] = set()  # id() of Symbols of 'const in' parameters
         self.anonymous_structs = 0
         self.free_locations: list[int] = []
@@ -701,8 +702,54 @@ class _Checker:
         return replace(s, body=body, cond=self.condition(s.cond, "do-while"))
 
     def _stmt_Break(self, s: A.Break) -> A.Break:
-        if self.loop_depth == 0:
-            self.error(s.span, "'break' outside a loop")
+        if self.loop_depth == 0 and self.switch_depth == 0:
+            self.error(s.span, "'break' outside a loop or switch")
+        return s
+
+    def _stmt_Switch(self, s: A.Switch) -> A.Switch:
+        """The selector is a scalar int; labels are distinct constant ints; one default at most;
+        no statement comes before the first label.  The body is one scope."""
+        selector = self.expr(s.selector)
+        if not is_error(selector.ty) and selector.ty != INT:
+            self.error(selector.span, f"switch selector must be a scalar integer, not '{selector.ty}'")
+        if s.body and not isinstance(s.body[0], A.CaseLabel):
+            self.error(s.body[0].span, "statement before the first 'case' or 'default' label of a switch",
+                       "E-syntax")
+        self.push_scope()
+        self.switch_depth += 1
+        seen: dict[Any, Span] = {}
+        body = []
+        for stmt in s.body:
+            body.append(self._case_label(stmt, seen) if isinstance(stmt, A.CaseLabel) else self.stmt(stmt))
+        self.switch_depth -= 1
+        self.pop_scope()
+        return replace(s, selector=selector, body=tuple(body))
+
+    def _case_label(self, label: A.CaseLabel, seen: dict) -> A.CaseLabel:
+        """``seen`` maps each label value checked so far (None for default) to its span."""
+        if label.value is None:
+            if None in seen:
+                self.error(label.span, "more than one 'default' label in a switch", "E-switch")
+            seen.setdefault(None, label.span)
+            return label
+        value = self.expr(label.value)
+        if is_error(value.ty):
+            return replace(label, value=value)
+        if value.ty != INT:
+            self.error(value.span, f"case label must be a scalar integer, not '{value.ty}'", "E-switch")
+        elif not is_constant(value) or fold(value) is None:
+            self.error(value.span, "case label must be a constant integer expression", "E-switch")
+        else:
+            number = fold(value)
+            if number in seen:
+                first = seen[number]
+                self.error(value.span, f"duplicate case label '{number}' (first used at line {first.line})",
+                           "E-switch")
+            seen.setdefault(number, label.span)
+        return replace(label, value=value)
+
+    def _stmt_CaseLabel(self, s: A.CaseLabel) -> A.CaseLabel:
+        self.error(s.span, "'case' or 'default' label outside a switch statement", "E-syntax")
         return s
 
     def _stmt_Continue(self, s: A.Continue) -> A.Continue:
@@ -1202,6 +1249,21 @@ def _always_returns(s: A.Stmt | None) -> bool:
     if isinstance(s, (A.For, A.While)):
         forever = s.cond is None or (isinstance(s.cond, A.BoolLit) and s.cond.value)
         return forever and not _has_break(s.body)
+    if isinstance(s, A.Switch):
+        # Every entry point (default included, so no value skips the body) runs to a return
+        # before it could reach the end of the body or a break.
+        labels = [i for i, x in enumerate(s.body) if isinstance(x, A.CaseLabel)]
+        has_default = any(s.body[i].value is None for i in labels)
+        return has_default and all(_returns_before_break(s.body[i + 1:]) for i in labels)
+    return False
+
+
+def _returns_before_break(stmts: tuple[A.Stmt, ...]) -> bool:
+    for x in stmts:
+        if _always_returns(x):
+            return True
+        if _has_break(x):
+            return False
     return False
 
 

@@ -47,9 +47,6 @@ UNSUPPORTED = {
         7, 9, "'uint'",
         "D3D9 ps_2_x / ps_3_0 have no unsigned integers (only float registers and the i# loop "
         "counters), so uint arithmetic has no faithful lowering"),
-    "v130_toon_switch.frag": Unsupported(
-        18, 5, "'switch'",
-        "switch could be lowered to an if-chain, but it is outside smcheck's GLSL subset"),
 }
 
 # Annotations that contradict a behaviour pinned by another test: the corpus file is expected to

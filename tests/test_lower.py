@@ -44,10 +44,11 @@ def run_ir(program, inputs=None, uniforms=None):
         args = [read(a, env).reshape(-1, 1) for a in inst.args]
         if inst.op == "input":
             env[inst.result] = np.array(inputs[inst.attrs["name"]], dtype=float)
-        elif inst.op == "uniform":
+        elif inst.op == "uniform":  # registers of the result's width, at register + dynamic index
             flat = np.atleast_1d(np.array(uniforms[inst.attrs["name"]], dtype=float)).ravel()
             w = inst.result.width
-            env[inst.result] = flat[inst.attrs["register"] * w:(inst.attrs["register"] + 1) * w]
+            reg = inst.attrs["register"] + (int(round(args[0][0, 0])) if args else 0)
+            env[inst.result] = flat[reg * w:(reg + 1) * w]
         elif inst.op == "output":
             outputs[inst.attrs["target"]] = args[0].ravel()
         elif inst.op == "texkill":
@@ -179,6 +180,90 @@ def test_loop_with_data_dependent_break_is_predicated():
 
     loop = next(i for i in ir.walk(lower_program(fe.unit).body) if isinstance(i, ir.Loop))
     assert (loop.trip_count, loop.max_trips) == (None, 8)
+
+
+SWITCH_CASES = """
+    float r = 0.0;
+    switch (int(x)) {
+    case 0: r = 10.0; break;
+    case 1: case 2: r = 20.0; break;
+    default: r = 30.0; break;
+    case 4: r = 40.0;
+    }
+    gl_FragColor = vec4(r);"""
+
+SWITCH_FALLTHROUGH = """
+    float r = 0.0;
+    switch (int(x)) {
+    case 0: r += 1.0;
+    case 1: r += 2.0; if (y > 0.5) break; r += 4.0;
+    default: r += 8.0;
+    case 3: r += 16.0;
+    }
+    gl_FragColor = vec4(r);"""
+
+
+@pytest.mark.parametrize("body, expected", [
+    (SWITCH_CASES, {0: 10, 1: 20, 2: 20, 3: 30, 4: 40, 5: 30, -1: 30}),
+    # (x, y > 0.5) -> r; the break in case 1 is conditional, the rest falls through
+    (SWITCH_FALLTHROUGH, {0: 1 + 2 + 4 + 8 + 16, 1: 2 + 4 + 8 + 16, 2: 24, 3: 16, 7: 24}),
+])
+def test_switch_runs_the_matching_case_and_falls_through(body, expected):
+    program = build(body, "varying float x; varying float y;", version="#version 130")
+    for x, r in expected.items():
+        assert run_ir(program, {"x": [float(x)], "y": [0.0]})["color0"][0] == r, x
+    if body is SWITCH_FALLTHROUGH:
+        assert run_ir(program, {"x": [0.0], "y": [1.0]})["color0"][0] == 3.0
+        assert run_ir(program, {"x": [1.0], "y": [1.0]})["color0"][0] == 2.0
+
+
+def test_switch_without_fallthrough_is_an_if_chain_with_one_select_per_case():
+    decls = "varying float x;"
+    kept = build(SWITCH_CASES, decls, profile="ps_3_0", version="#version 130")
+    assert not [i for i in ir.walk(kept.body) if isinstance(i, (ir.Loop, ir.If))]
+    program = build(SWITCH_CASES, decls, version="#version 130")
+    # int(x)'s truncation, one select per case but the default, and the two compares of
+    # "case 1: case 2:" (joined by max) used as numbers
+    assert ops_of(program).count("cmp") == 1 + 3 + 2
+    fell = build(SWITCH_FALLTHROUGH, decls + " varying float y;", profile="ps_3_0", version="#version 130")
+    assert [i for i in ir.walk(fell.body) if isinstance(i, ir.Loop)]  # the loop-once that break leaves
+
+
+def test_continue_in_a_falling_through_switch_is_refused_but_allowed_in_an_if_chain():
+    loop = "float r = 0.0; for (int i = 0; i < 3; i++) { switch (i) { %s } r += 1.0; } gl_FragColor = vec4(r);"
+    chain = build(loop % "case 1: continue; default: r += 10.0; break;", version="#version 130")
+    assert run_ir(chain)["color0"][0] == (10 + 1) + 0 + (10 + 1)  # i = 1 skips the rest of its trip
+    fe = compile_source("#version 130\nvoid main() { " + loop % "case 1: r += 5.0; case 2: continue;" + " }", "t.frag")
+    with pytest.raises(SmcheckError) as err:
+        compile_program(fe, "ps_2_0")
+    assert err.value.diagnostics[0].code == "E-unsupported" and "'continue' inside a switch" in str(err.value)
+
+
+BASIS = [1, 2, 3, 4, 5, 6, 7, 8, 9]  # mat3 columns (1,2,3), (4,5,6), (7,8,9)
+PALETTE = list(range(10, 42))  # mat4 palette[2]: element e, column c, row r = 10 + 16e + 4c + r
+
+
+@pytest.mark.parametrize("profile", ["ps_2_0", "ps_3_0"])
+def test_run_time_index_into_uniform_matrices_reads_their_registers(profile):
+    decls = "uniform mat3 basis; uniform mat4 palette[2]; varying float pick;"
+    body = """int k = int(pick);
+        gl_FragColor = vec4(basis[k], palette[k][k].y + palette[1][k].w);"""
+    program = build(body, decls, profile=profile)
+    for k in (0, 1):
+        out = run_ir(program, {"pick": [k + 0.25]}, {"basis": BASIS, "palette": PALETTE})["color0"]
+        assert out.tolist() == BASIS[3 * k:3 * k + 3] + [(10 + 16 * k + 4 * k + 1) + (10 + 16 + 4 * k + 3)]
+
+
+def test_run_time_index_into_a_uniform_struct_array():
+    decls = "struct Light { vec3 position; float radius; }; uniform Light lights[3]; varying float pick;"
+    body = "Light l = lights[int(pick)]; gl_FragColor = vec4(l.position * l.radius, lights[2].radius);"
+    program = build(body, decls, profile="ps_3_0")
+    info = program.uniforms["lights"]
+    assert (info.registers, info.array) == (6, 3)  # each leaf in a register of its own, as fxc's table
+    registers = [[e + 1, e + 2, e + 3, 0, 10 * e + 10, 0, 0, 0] for e in range(3)]
+    for e in range(3):
+        out = run_ir(program, {"pick": [float(e)]}, {"lights": sum(registers, [])})["color0"]
+        assert out.tolist() == [(e + 1) * (10 * e + 10), (e + 2) * (10 * e + 10), (e + 3) * (10 * e + 10), 30]
 
 
 def test_while_loop_is_refused_for_ps20_with_x3511_but_kept_for_ps30():

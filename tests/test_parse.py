@@ -467,10 +467,24 @@ def test_local_precision_statement_and_const():
     assert isinstance(prec.decl, A.PrecisionDecl) and const.decl.qualifiers.storage == "const"
 
 
-def test_switch_is_parsed_but_reported_as_unsupported():
-    found = errors("void main() { switch (i) { case 0: x = 1.0; break; default: x = 2.0; } }", version=130)
-    assert found == ["t.frag:1:15: error: 'switch' statements are not supported by smcheck yet"]
+def test_switch_keeps_its_labels_among_the_statements():
+    (switch,) = body("switch (i) { case 0: case 1 + 1: x = 1.0; break; default: x = 2.0; }", version=130)
+    assert isinstance(switch, A.Switch) and sexpr(switch.selector) == "i"
+    kinds = [type(s).__name__ for s in switch.body]
+    assert kinds == ["CaseLabel", "CaseLabel", "ExprStmt", "Break", "CaseLabel", "ExprStmt"]
+    assert sexpr(switch.body[1].value) == "(+ 1 1)" and switch.body[4].value is None
+    assert at(switch.span)[:2] == (1, 15) and at(switch.body[4].span)[:2] == (1, 64)
+
+
+def test_switch_needs_130_or_es300_and_labels_belong_directly_in_its_body():
+    text = "void main() { switch (i) { case 0: x = 1.0; break; default: x = 2.0; } }"
+    assert errors(text) == ["t.frag:1:15: error: 'switch' statements require GLSL 1.30 or GLSL ES 3.00 "
+                            "(this is GLSL 1.20)"]
+    assert errors(text, version=300, es=True) == []
     assert errors("void main() { default: x = 1.0; }") == ["t.frag:1:15: error: 'case' or 'default' label outside a switch statement"]
+    nested = errors("void main() { switch (i) { case 0: if (b) { case 1: x = 1.0; } } }", version=130)
+    assert nested == ["t.frag:1:45: error: 'case' and 'default' labels must be directly inside the switch "
+                      "body, not nested in another statement"]
 
 
 def test_comments_are_ignored():

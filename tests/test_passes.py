@@ -1,5 +1,6 @@
 """Each pass on hand-built IR: before -> after, with the IR checker run after every pass."""
 
+import numpy as np
 import pytest
 
 from smcheck import ir
@@ -7,7 +8,8 @@ from smcheck.diagnostics import SmcheckError
 from smcheck.ir import Block, Break, If, Inst, Local, Loop, Src, Value, const
 from smcheck.ircheck import IRError, check_program
 from smcheck.passes import (context_for, copyprop, cse, dce, dotrows, fold, ifconvert, madfuse, mem2reg, modifiers,
-                            pipeline_for, run_pipeline, schedule, selects, specialise, unroll)
+                            pipeline_for, powsplit, run_pipeline, schedule, selects, specialise, unroll, vectorise)
+from smcheck.passes.util import negate
 from smcheck.regalloc import allocate
 
 
@@ -662,3 +664,173 @@ def test_dotrows_turns_a_gathered_column_chain_into_dots_of_the_rows():
 def test_dotrows_keeps_a_chain_whose_partial_sum_is_read_elsewhere():
     b = _gathered_chain(True)
     assert not run(dotrows, b.program)
+
+
+# ---------------------------------------------------------------- fxc-likeness passes
+def evaluate(program, inputs):
+    """color0 of a straight-line hand-built program (numpy, one pixel)."""
+    from smcheck.ops import OPS
+
+    env = {}
+
+    def read(src):
+        vals = np.array(src.ref.values if isinstance(src.ref, ir.Const) else env[src.ref], dtype=float)
+        vals = vals[list(src.components)]
+        vals = np.abs(vals) if src.abs else vals
+        return (-vals if src.neg else vals).reshape(-1, 1)
+
+    for inst in insts(program):
+        if inst.op == "input":
+            env[inst.result] = np.array(inputs[inst.attrs["name"]], dtype=float)
+        elif inst.op == "output":
+            return read(inst.args[0]).ravel()
+        else:
+            value = OPS[inst.op].evaluate(np, *[read(a) for a in inst.args]).ravel()
+            value = np.repeat(value, inst.result.width) if value.size == 1 else value
+            env[inst.result] = np.clip(value, 0, 1) if inst.sat else value
+    raise AssertionError("no output")
+
+
+def cleanup(program, profile="ps_2_0"):
+    for _ in range(4):
+        for module in (mem2reg, fold, copyprop, cse, dce):
+            run(module, program, profile)
+
+
+def test_ifconvert_gives_an_else_if_chain_one_select_per_arm():
+    """if (c0) x = .2; else if (c1) x = .5; else x = 1.  ->  cmp(c0, .2, cmp(c1, .5, 1.))"""
+    b = Builder()
+    c0, c1 = b.input("c0", 1), b.input("c1", 1)
+    x = b.local("x", 1)
+    inner = If(c1, Block([Inst("store", (const(0.5),), attrs={"local": x})]),
+               Block([Inst("store", (const(1.0),), attrs={"local": x})]))
+    b.block.items.append(If(c0, Block([Inst("store", (const(0.2),), attrs={"local": x})]), Block([inner])))
+    b.output(b.load(x))
+    run(ifconvert, b.program)
+    cleanup(b.program)
+    assert ops(b.program).count("cmp") == 2
+    for (a, c), expected in {(1, 0): 0.2, (1, 1): 0.2, (0, 1): 0.5, (0, 0): 1.0}.items():
+        assert evaluate(b.program, {"c0": [a], "c1": [c]})[0] == expected
+
+
+def test_ifconvert_selects_only_the_components_an_arm_wrote():
+    b = Builder()
+    c = b.input("c", 1)
+    v = b.local("v", 3)
+    b.store(v, const(1.0, 2.0, 3.0))
+    b.block.items.append(If(c, Block([Inst("store", (const(9.0),), attrs={"local": v, "mask": (1,)})])))
+    b.output(b.load(v))
+    run(ifconvert, b.program)
+    cleanup(b.program)
+    (sel,) = [i for i in insts(b.program) if i.op == "cmp"]
+    assert sel.result.width == 1
+    assert evaluate(b.program, {"c": [1.0]}).tolist() == [1.0, 9.0, 3.0]
+    assert evaluate(b.program, {"c": [0.0]}).tolist() == [1.0, 2.0, 3.0]
+
+
+def test_fold_uses_sign_facts_for_truncation_and_max():
+    """int(max(d, 0) * 4): the truncation's ceil side and a later max(., 0) go (fxc)."""
+    b = Builder()
+    d = b.input("d", 1)
+    x = b.op("mul", b.op("max", d, const(0.0)), const(4.0))
+    floor = b.op("add", x, negate(b.op("frc", x)))
+    ceil = b.op("add", x, b.op("frc", negate(x)))
+    trunc = b.op("cmp", x, floor, ceil)
+    kept = b.op("cmp", d, const(1.0), const(-1.0))  # d may be negative: stays
+    b.output(b.op("add", b.op("max", trunc, const(0.0)), kept))
+    run(fold, b.program)
+    run(dce, b.program)
+    assert ops(b.program).count("cmp") == 1 and ops(b.program).count("max") == 1
+    assert evaluate(b.program, {"d": [0.8]})[0] == 3.0 + 1.0
+    assert evaluate(b.program, {"d": [-0.3]})[0] == 0.0 - 1.0
+
+
+def test_selects_test_a_nonnegative_value_for_zero_without_squaring():
+    b = Builder()
+    x = b.op("frc", b.input("x", 1))
+    y = b.input("y", 1)
+    b.output(b.op("add", b.op("seq", x, const(0.0), width=1), b.op("seq", y, const(0.0), width=1)))
+    run(selects, b.program)
+    assert ops(b.program).count("mul") == 1  # only y == 0 squares its difference
+    assert evaluate(b.program, {"x": [2.0], "y": [0.0]})[0] == 2.0
+    assert evaluate(b.program, {"x": [2.5], "y": [0.5]})[0] == 0.0
+
+
+def test_selects_do_literal_arithmetic_on_the_literals_of_a_select_tree():
+    """floor(level * 4 + 0.5) after an else-if chain: es100_toon's 1.1 / 2.1 / 3.3 / 4.5."""
+    b = Builder()
+    p, q = b.input("p", 1), b.input("q", 1)
+    tree = b.op("cmp", q, b.op("cmp", p, const(0.15), const(0.4)), const(0.7))
+    b.output(b.op("add", b.op("mul", tree, const(4.0)), const(0.5)))
+    run(selects, b.program)
+    run(dce, b.program)
+    assert ops(b.program) == ["input", "input", "cmp", "cmp", "output"]
+    for pv, qv, expected in ((1, 1, 1.1), (-1, 1, 2.1), (1, -1, 3.3)):
+        assert evaluate(b.program, {"p": [pv], "q": [qv]})[0] == pytest.approx(expected)
+
+
+def test_madfuse_puts_a_mul_shared_by_adds_into_each_of_them():
+    b = Builder()
+    x = b.input("x", 3)
+    scaled = b.op("mul", x, const(0.3))
+    b.output(b.op("mul", b.op("add", scaled, const(0.05)), b.op("add", scaled, const(0.5))))
+    assert run(madfuse, b.program)
+    run(dce, b.program)
+    assert ops(b.program) == ["input", "mad", "mad", "mul", "output"]
+    assert evaluate(b.program, {"x": [1.0, 2.0, 0.0]}) == pytest.approx([0.35 * 0.8, 0.65 * 1.1, 0.05 * 0.5])
+
+
+def test_madfuse_keeps_a_shared_mul_that_something_else_reads():
+    b = Builder()
+    x = b.input("x", 1)
+    scaled = b.op("mul", x, const(0.3))
+    b.output(b.op("mul", b.op("add", scaled, const(0.05)), scaled))
+    run(madfuse, b.program)
+    assert "mul" in ops(b.program)[:3] and "mad" not in ops(b.program)
+
+
+def test_powsplit_shares_the_multiply_of_a_vector_pow():
+    b = Builder()
+    x = b.input("x", 3)
+    s = b.input("s", 1)
+    b.output(b.op("add", b.op("pow", x, const(0.5)), b.op("pow", s, const(3.0))))
+    run(powsplit, b.program)
+    assert ops(b.program) == ["input", "input", "log", "mul", "exp", "pow", "add", "output"]
+    assert evaluate(b.program, {"x": [4.0, 9.0, 16.0], "s": [2.0]}) == pytest.approx([10.0, 11.0, 12.0])
+
+
+def _three_thresholds():
+    """es100_toon: 0.25 - m, 0.5 - m, 0.95 - m, each read by a select before the next."""
+    b = Builder()
+    m = b.input("m", 1)
+    first = b.op("cmp", b.op("add", const(0.25), Src(m.ref, neg=True)), const(1.0), const(2.0))
+    second = b.op("cmp", b.op("add", const(0.5), Src(m.ref, neg=True)), first, const(3.0))
+    third = b.op("cmp", b.op("add", const(0.95), Src(m.ref, neg=True)), second, const(4.0))
+    b.output(third)
+    return b
+
+
+def test_vectorise_packs_independent_instructions_of_one_op_in_ps30():
+    b = _three_thresholds()
+    expected = {m: evaluate(b.program, {"m": [m]})[0] for m in (0.1, 0.3, 0.7, 0.99)}
+    assert run(vectorise, b.program, "ps_3_0")
+    cleanup(b.program, "ps_3_0")
+    (add,) = [i for i in insts(b.program) if i.op == "add"]
+    assert add.result.width == 3 and const_of(add.args[0]) == 0.25 and add.args[1].components == (0, 0, 0)
+    assert {m: evaluate(b.program, {"m": [m]})[0] for m in expected} == expected
+
+
+def test_vectorise_packs_vec2_pairs_and_leaves_ps20_and_dependent_work_alone():
+    b = Builder()
+    b.program.samplers["s"] = ir.SamplerInfo("s", "2d")
+    uv, step = b.input("uv", 2), b.input("step", 2)
+    near = b.op("mad", step, const(1.5, 1.5), uv)
+    fetched = b.op("texld", near, width=4, sampler="s", dim="2d")
+    far = b.op("mad", step, const(3.0, 3.0), uv)
+    chained = b.op("mad", far, const(2.0, 2.0), uv)  # reads far: cannot join it
+    b.output(b.op("vec", Src(fetched.ref, (0,)), chained, Src(near.ref, (0,)), width=4))
+    assert not run(vectorise, b.program, "ps_2_0")
+    assert run(vectorise, b.program, "ps_3_0")
+    mads = [i for i in insts(b.program) if i.op == "mad"]
+    assert [m.result.width for m in mads] == [4, 2]
+    assert mads[0].args[0].components == (0, 1, 0, 1) and mads[0].args[2].components == (0, 1, 0, 1)

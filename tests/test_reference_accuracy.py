@@ -39,27 +39,20 @@ WORST_FRACTION = 0.10
 TEMP_TOLERANCE = 2  # registers; see the module docstring
 KNOWN_GAP_FRACTION = 0.55  # the bound a listed known total gap must still stay within
 
-_VECTORISE = "fxc packs independent scalar/vec2 work into one vec4 instruction; the IR does not"
-_ELSE_IF = ("if/else-if chain: ifconvert re-selects on conditions an outer select already decided "
-            "(3 add + 6 cmp where fxc has 1 vec3 add + 3 cmp), and fxc folds the later "
-            "floor(level * 4 + 0.5) into the selected literals")
 #: (shader name as in refcompile.json, profile, check) -> why smcheck is off there
 KNOWN_GAPS: dict[tuple[str, str, str], str] = {
-    ("corpus.v130_toon_switch", "ps_2_0", "verdict"): "switch is not supported (tests/corpus/unsupported)",
-    ("corpus.v130_toon_switch", "ps_3_0", "verdict"): "switch is not supported (tests/corpus/unsupported)",
-    ("corpus.v330_forward_lights", "ps_3_0", "verdict"): "dynamic indexing of a uniform struct array",
-    ("corpus.es100_fog", "ps_2_0", "total"): "lrp's result and the texel .w need a mov (vec of two registers)",
-    ("corpus.es100_fog", "ps_3_0", "total"): "same; plus the output mov of each piece",
-    ("corpus.es100_toon", "ps_2_0", "total"): _ELSE_IF,
-    ("corpus.es100_toon", "ps_3_0", "total"): _ELSE_IF,
+    ("corpus.es100_fog", "ps_2_0", "total"): (
+        "fxc gathers the lrp result and the texel's .w into one register with a mov before mov oC0; "
+        "the IR's vec of two registers is free"),
+    ("corpus.es100_fog", "ps_3_0", "total"): "same mov as ps_2_0, plus fxc writes each piece of the vec to oC0 "
+                                             "with its own instruction",
     ("corpus.v110_matrix_ops", "ps_2_0", "total"): (
         "fxc builds vec4(texCoord, 0, 1) in a temp (2 movs) for two dp4 where smcheck's column chain "
         "needs 3 instructions, and spends a mov gathering the lrp's .z beside the dp2add results"),
-    ("corpus.v120_const_arrays_kernel", "ps_2_0", "total"): _VECTORISE + " (both tap offsets in one mad)",
-    ("corpus.v120_const_arrays_kernel", "ps_3_0", "total"): _VECTORISE + " (both tap offsets in one mad)",
-    ("corpus.v120_long_alu_chain", "ps_2_0", "total"): _VECTORISE,
-    ("corpus.v120_long_alu_chain", "ps_3_0", "total"): _VECTORISE,
-    ("corpus.v330_pom_soft_shadow", "ps_3_0", "total"): "fxc merges the selects of two const arrays into one",
+    ("corpus.v330_pom_soft_shadow", "ps_3_0", "total"): (
+        "fxc reads the two const arrays at the loop's run-time index with one chain of vec2 selects "
+        "(cmp r3.yz, 7 per trip); smcheck charges each array's load its own chain (vectorise packs "
+        "instructions, not the cost model's per-element selects)"),
 }
 
 

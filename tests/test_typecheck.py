@@ -372,8 +372,44 @@ def test_conditions_must_be_bool(body):
 
 
 def test_break_outside_loop():
-    assert "'break' outside a loop" in errors(main_body("break;"))
+    assert "'break' outside a loop or switch" in errors(main_body("break;"))
     assert errors(main_body("for (int i = 0; i < 4; i++) { if (i == 2) break; continue; }")) == []
+
+
+def switch_errors(cases: str, selector: str = "int band = 2;") -> list[tuple[int, str]]:
+    header = "uniform float u;\nout vec4 c;"
+    return error_lines(main_body(f"{selector}\nswitch (band) {{\n{cases}\n}}", header, "#version 130"))
+
+
+def test_switch_with_fallthrough_default_and_break_checks():
+    assert switch_errors("case 0: case 1: c = vec4(1.0); break;\ncase 2: c = vec4(0.5);\ndefault: c = vec4(0.0);") == []
+
+
+@pytest.mark.parametrize("cases, selector, expected", [
+    ("case 0: break;\ncase 0: break;", "int band = 2;", (8, "duplicate case label '0' (first used at line 7)")),
+    ("case 1: break;\ncase 3 - 2: break;", "int band = 2;", (8, "duplicate case label '1'")),
+    ("case int(u): break;", "int band = 2;", (7, "case label must be a constant integer expression")),
+    ("case 1.0: break;", "int band = 2;", (7, "case label must be a scalar integer, not 'float'")),
+    ("default: break;\ndefault: break;", "int band = 2;", (8, "more than one 'default' label")),
+    ("c = vec4(1.0);\ncase 0: break;", "int band = 2;", (7, "statement before the first 'case'")),
+    ("case 0: break;", "float band = 2.0;", (6, "switch selector must be a scalar integer, not 'float'")),
+])
+def test_switch_errors(cases, selector, expected):
+    found = switch_errors(cases, selector)
+    assert len(found) == 1 and found[0][0] == expected[0] and expected[1] in found[0][1], found
+
+
+def test_break_leaves_a_switch_but_continue_needs_a_loop():
+    assert switch_errors("case 0: continue;") == [(7, "'continue' outside a loop")]
+    assert switch_errors("case 0: break;") == []
+
+
+def test_a_switch_whose_every_entry_returns_counts_as_returning():
+    src = ("#version 130\nout vec4 c;\nfloat f(int b) {{ switch (b) {{ {} }} }}\n"
+           "void main() {{ c = vec4(f(1)); }}\n")
+    assert errors(src.format("case 0: return 1.0; default: return 2.0;")) == []
+    assert any("not all paths return" in m for m in errors(src.format("case 0: return 1.0; case 1: return 2.0;")))
+    assert any("not all paths return" in m for m in errors(src.format("case 0: break; default: return 2.0;")))
 
 
 def test_return_type_checks():
@@ -629,8 +665,8 @@ def test_mcguire_2005_style_shader_is_rejected():
 # ---------------------------------------------------------------- the shared corpus
 CORPUS = Path(__file__).parent / "corpus"
 ANNOTATION = re.compile(r"^// E: (\d+):(\d+) (\S.*)$", re.M)
-# Known gaps, not checker bugs: types.py has no unsigned types and the AST has no switch statement.
-GAPS = {"v130_tonemap_uint.frag": "no uint in types.py", "v130_toon_switch.frag": "no switch in the AST"}
+# Known gaps, not checker bugs: types.py has no unsigned types.
+GAPS = {"v130_tonemap_uint.frag": "no uint in types.py"}
 
 
 @pytest.mark.parametrize("path", sorted((CORPUS / "valid").glob("*.frag")), ids=lambda p: p.name)

@@ -5,10 +5,10 @@ Every pass is ``run(program, ctx) -> bool`` (True if it changed anything) and is
 that broke it.  The pipelines (docs/ir.md explains the order):
 
 * ps_2_0 / ps_2_a / ps_2_b: specialise, cleanup*, unroll, cleanup*, ifconvert, cleanup*,
-  selects, madfuse, modifiers, cleanup*.  No If or Loop survives.
-* ps_3_0: the same, but unroll only takes the loops that index a local array (no relative
-  addressing of temps); ifconvert only flattens Ifs free of loops and breaks, and the _abs source
-  modifier is used.
+  dotrows, selects, powsplit, madfuse, modifiers, cleanup*, schedule.  No If or Loop survives.
+* ps_3_0: the same without schedule, but unroll only takes the loops that index a local array (no
+  relative addressing of temps); ifconvert only flattens Ifs free of loops and breaks, the _abs
+  source modifier is used, and vectorise packs narrow instructions into vec4 ones (then cleanup*).
 
 ``cleanup*`` = mem2reg, fold, copyprop, cse, dce repeated until nothing changes.
 """
@@ -18,8 +18,8 @@ from __future__ import annotations
 from typing import Callable
 
 from .. import ir
-from . import (copyprop, cse, dce, dotrows, fold, ifconvert, madfuse, mem2reg, modifiers, schedule, selects,
-               specialise, unroll)
+from . import (copyprop, cse, dce, dotrows, fold, ifconvert, madfuse, mem2reg, modifiers, powsplit, schedule,
+               selects, specialise, unroll, vectorise)
 from .util import PassContext
 
 Pass = Callable[[ir.Program, PassContext], bool]
@@ -43,7 +43,9 @@ def pipeline_for(profile: str) -> list:
     if profile not in PROFILES:
         raise ValueError(f"unknown profile {profile!r}")
     stages: list = [specialise, CLEANUP, unroll, CLEANUP]  # ps_3_0: only loops that index arrays
-    stages += [ifconvert, CLEANUP, dotrows, selects, madfuse, modifiers, CLEANUP]
+    stages += [ifconvert, CLEANUP, dotrows, selects, powsplit, madfuse, modifiers, CLEANUP]
+    if profile == "ps_3_0":
+        stages += [vectorise, CLEANUP]  # ps_2_0's swizzle limits keep fxc's code scalar there
     if profile not in FLOW_CONTROL_PROFILES:
         stages.append(schedule)  # last: the order registers are counted in
     return stages

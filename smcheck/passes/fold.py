@@ -2,7 +2,7 @@
 
 Instructions whose sources are all constants are evaluated with :mod:`smcheck.foldxp` (the same
 definition the interpreter runs, so folding can never disagree with execution).  Identities with
-one constant operand are simplified, ``cmp`` / ``lrp`` with a known selector pick a side, a
+one constant operand are simplified, ``cmp`` / ``lrp`` with a known selector (a constant, or one ``ranges`` proves >= 0) pick a side, a
 ``uniform`` or ``load`` with a constant index gets that index as an attribute, and an ``If`` on a
 constant condition is replaced by the branch it takes::
 
@@ -19,6 +19,7 @@ from dataclasses import replace
 from .. import foldxp, ir
 from ..ir import Block, Const, If, Inst, Loop, Src, Value
 from ..ops import OPS
+from .ranges import nonnegative
 from .util import (PassContext, compose, const_src, const_values, definitions, is_const, negate,
                    same_src, substitute, use_counts, widen)
 
@@ -131,6 +132,11 @@ def _simplify(inst: Inst, defs: dict[Value, Inst]) -> Src | Inst | None:
             return _rewrite(inst, "mul", (a[0], a[1]))
     if op in ("min", "max") and same_src(a[0], a[1]):
         return a[0]
+    if op == "max":  # max(x, c <= 0) of an x known >= 0
+        for x, c in ((a[0], a[1]), (a[1], a[0])):
+            vals = const_values(c)
+            if vals is not None and all(v <= 0 for v in vals) and nonnegative(x, defs):
+                return x
     if op == "cmp":
         return _simplify_cmp(inst, defs)
     if op == "lrp":
@@ -207,6 +213,8 @@ def _simplify_cmp(inst: Inst, defs: dict[Value, Inst]) -> Src | Inst | None:
         if all(not v >= 0 for v in vals):
             return y
     if same_src(x, y):
+        return x
+    if nonnegative(p, defs):  # int(x) of an x >= 0 is floor(x): the ceil side goes
         return x
     # cmp(p, cmp(p, A, B), C) -> cmp(p, A, C) and cmp(p, A, cmp(p, B, C)) -> cmp(p, A, C):
     # nested selects on one predicate, as if-conversion of an if/else leaves them.

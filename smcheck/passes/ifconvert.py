@@ -1,43 +1,47 @@
-"""If-conversion: both sides of an If are computed and every store becomes a select.
+"""If-conversion: both sides of an If are computed, and each local they write gets one select.
 
 For the profiles without flow control every If goes; ps_3_0 flattens the Ifs that hold no loop and
-no break / continue / return (as fxc does unless told ``[branch]``) and keeps the rest.  A store
-under condition ``c`` keeps the old value where ``c`` is false (``cmp(-c, old, new)`` for the
-then-side, ``cmp(-c, new, old)`` for the else-side); a ``texkill`` under ``c`` kills only where
-``c`` holds::
+no break / continue / return (as fxc does unless told ``[branch]``) and keeps the rest.
 
-    if %c {                                %o:1 = load local=$x.2
-      store local=$x.2, %v        ->       %s:1 = cmp -%c, %o, %v
-    }                                      store local=$x.2, %s
+Each side runs on private copies ("shadows") of the plain locals it writes, started from the
+locals' values on entry; where the sides join, each such local takes ``cmp(-c, else, then)`` over
+the components either side wrote.  This is the phi of SSA form, and it is what fxc emits: an
+``if / else if / else`` chain costs one select per arm, not one per arm and enclosing condition::
 
-Load/store forwarding then turns the selects into plain SSA code.
+    if %c {                                %t:1 = ... (then side, on $x.then)
+      store local=$x.2, %v        ->       %e:1 = ... (else side, on $x.else)
+    } else { ... }                         %s:1 = cmp -%c, %e, %t
+                                           store local=$x.2, %s
+
+Array locals keep the older per-store predication (``cmp(-c, old, new)`` at each store), and a
+``texkill`` under ``c`` kills only where ``c`` holds.  Load/store forwarding then turns all of
+this into plain SSA code.
 """
 
 from __future__ import annotations
 
 from .. import ir
 from ..diagnostics import SmcheckError
-from ..ir import Block, Break, Continue, If, Inst, Loop, Return, Src
+from ..ir import Block, Break, Continue, If, Inst, Local, Loop, Return, Src
 from .util import PassContext, const_src, contains, negate, new_inst, widen
 
 NAME = "ifconvert"
 
 
 def run(program: ir.Program, ctx: PassContext) -> bool:
-    return _convert_block(program.body, ctx)
+    return _convert_block(program.body, ctx, program)
 
 
-def _convert_block(block: Block, ctx: PassContext) -> bool:
+def _convert_block(block: Block, ctx: PassContext, program: ir.Program) -> bool:
     changed = False
     items: list = []
     for item in block.items:
         if isinstance(item, Loop):
-            changed |= _convert_block(item.body, ctx) | _convert_block(item.continuing, ctx)
+            changed |= _convert_block(item.body, ctx, program) | _convert_block(item.continuing, ctx, program)
         elif isinstance(item, If):
-            changed |= _convert_block(item.then, ctx) | _convert_block(item.otherwise, ctx)
+            changed |= _convert_block(item.then, ctx, program) | _convert_block(item.otherwise, ctx, program)
             if _convertible(item, ctx):
-                items += _predicate(item.then.items, item.cond, True)
-                items += _predicate(item.otherwise.items, item.cond, False)
+                items += _flatten(item, program)
                 changed = True
                 continue
         items.append(item)
@@ -54,15 +58,70 @@ def _convertible(item: If, ctx: PassContext) -> bool:
     return True
 
 
+def _flatten(item: If, program: ir.Program) -> list:
+    """The If as straight code: both sides on shadows, then one select per written local."""
+    then_writes, else_writes = _plain_writes(item.then), _plain_writes(item.otherwise)
+    out: list = []
+    then_shadows = _shadows(then_writes, "then", program, out, item.span)
+    else_shadows = _shadows(else_writes, "else", program, out, item.span)
+    out += _predicate(_rename(item.then.items, then_shadows), item.cond, True)
+    out += _predicate(_rename(item.otherwise.items, else_shadows), item.cond, False)
+    for local in sorted(set(then_writes) | set(else_writes), key=lambda l: l.id):
+        mask = sorted(set(then_writes.get(local, ())) | set(else_writes.get(local, ())))
+        when_true = _read(then_shadows.get(local, local), mask, out, item.span)
+        when_false = _read(else_shadows.get(local, local), mask, out, item.span)
+        sel = _select(item.cond, when_true, when_false, item.span)
+        attrs = {"local": local} if len(mask) == local.width else {"local": local, "mask": tuple(mask)}
+        out += [sel, Inst("store", (Src(sel.result),), attrs=attrs, span=item.span)]
+    return out
+
+
+def _plain_writes(block: Block) -> dict[Local, set[int]]:
+    """Non-array locals stored in ``block`` -> the components stored."""
+    writes: dict[Local, set[int]] = {}
+    for inst in ir.instructions(block):
+        local = inst.attrs.get("local") if inst.op == "store" else None
+        if local is not None and local.array is None:
+            writes.setdefault(local, set()).update(inst.attrs.get("mask") or range(local.width))
+    return writes
+
+
+def _shadows(writes: dict, side: str, program: ir.Program, out: list, span) -> dict[Local, Local]:
+    """A private copy of each written local, holding its value on entry."""
+    shadows = {}
+    for local in writes:
+        shadow = Local(f"{local.name}.{side}", local.width)
+        program.locals.append(shadow)
+        entry = Inst("load", (), ir.Value(local.width, local.name), attrs={"local": local}, span=span)
+        out += [entry, Inst("store", (Src(entry.result),), attrs={"local": shadow}, span=span)]
+        shadows[local] = shadow
+    return shadows
+
+
+def _rename(items: list, shadows: dict[Local, Local]) -> list:
+    for inst in ir.instructions(Block(items)):
+        local = inst.attrs.get("local")
+        if inst.op in ("load", "store") and local in shadows:
+            inst.attrs = {**inst.attrs, "local": shadows[local]}
+    return items
+
+
+def _read(local: Local, mask: list[int], out: list, span) -> Src:
+    load = Inst("load", (), ir.Value(local.width, local.name), attrs={"local": local}, span=span)
+    out.append(load)
+    return Src(load.result, None if mask == list(range(local.width)) else tuple(mask))
+
+
 def _select(cond: Src, when_true: Src, when_false: Src, span) -> Inst:
     width = max(when_true.width, when_false.width)
     return new_inst("cmp", (negate(cond), widen(when_false, width), widen(when_true, width)), width, span=span)
 
 
 def _predicate(items: list, cond: Src, then_side: bool) -> list:
+    """Per-store predication, for what the shadows do not cover (array elements, texkill)."""
     out: list = []
     for item in items:
-        if isinstance(item, Inst) and item.op == "store":
+        if isinstance(item, Inst) and item.op == "store" and item.attrs["local"].array is not None:
             local = item.attrs["local"]
             mask = item.attrs.get("mask")
             index = item.args[1:]

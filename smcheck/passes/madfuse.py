@@ -1,4 +1,4 @@
-"""Multiply-add fusion: a ``mul`` read once, by an ``add`` in the same block, becomes one ``mad``::
+"""Multiply-add fusion: a ``mul`` read only by ``add``s in the same block becomes one ``mad`` each::
 
     %3:3 = mul %1, %2              ->   (gone)
     %4:3 = add %3, %0              ->   %4:3 = mad %1, %2, %0
@@ -26,6 +26,37 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
         for inst in block.items:
             if isinstance(inst, Inst) and inst.op == "add":
                 changed |= _fuse_add(inst, local_defs, counts)
+        changed |= _fuse_shared_muls(block, counts)
+    return changed
+
+
+def _fuse_shared_muls(block: ir.Block, counts) -> bool:
+    """A ``mul`` whose every reader is an ``add`` of this block goes into each of them, as fxc
+    does (v120_long_alu_chain: ``0.3 * x`` feeds two adds; the listing has two ``mad``)::
+
+        %3 = mul %1, 0.3 ; %4 = add %3, 0.05 ; %5 = add %3, 0.5
+        ->  %4 = mad %1, 0.3, 0.05 ; %5 = mad %1, 0.3, 0.5
+    """
+    insts = [i for i in block.items if isinstance(i, Inst)]
+    readers: dict[Value, list[Inst]] = {}
+    for inst in insts:
+        for a in inst.args:
+            if isinstance(a.ref, Value):
+                readers.setdefault(a.ref, []).append(inst)
+    changed = False
+    for mul in insts:
+        if mul.op != "mul" or mul.sat or mul.result is None or counts.get(mul.result, 0) < 2:
+            continue
+        users = readers.get(mul.result, [])
+        if len(users) != counts[mul.result] or len(set(map(id, users))) != len(users) \
+                or any(u.op != "add" or any(a.ref is mul.result and a.abs for a in u.args) for u in users):
+            continue  # read outside this block, twice by one add, or by something else
+        for add in users:
+            single = {mul.result: mul}
+            counts[mul.result] = 1
+            _fuse_add(add, single, counts)
+        counts[mul.result] = 0
+        changed = True
     return changed
 
 

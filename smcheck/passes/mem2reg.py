@@ -10,7 +10,9 @@ leaves it undefined)::
     store local=$c.3 mask=.y, 0.5    ->   (gone after DCE)
     %4:2 = load local=$c.3           ->   %4:2 = vec %1.x, 0.5
 
-A store of the value just loaded from the same slot is dropped, and a loop keeps what it knows
+A load of a slot whose content is unknown (stored inside a loop) becomes what later loads of it
+read, until the next store.  A store of the value just loaded from the same slot is dropped, and a
+loop keeps what it knows
 about a slot that every store inside it sets back to the value it held on entry (a march whose
 step is 0 once a scene fixes ``bumpScale = 0``)::
 
@@ -113,6 +115,10 @@ def _walk(block: Block, state: State, mapping: dict[Value, Src]) -> bool:
             _forget(state, {local for local in stored if not _restores_entry_value(item, local, state, mapping)})
             inner = dict(state)
             changed |= _walk(item.body, inner, mapping)
+            # the body's values do not dominate the continuing block (a continue skips them)
+            body_values = {i.result for i in ir.instructions(item.body)}
+            inner = {slot: [c if c is not None and c.ref not in body_values else None for c in comps]
+                     for slot, comps in inner.items()}
             changed |= _walk(item.continuing, inner, mapping)
         items.append(item)
     block.items = items
@@ -170,6 +176,10 @@ def _load(inst: Inst, state: State) -> Src | Inst | None:
         return None
     comps = state.get((local, element))
     if comps is None or any(c is None for c in comps):
+        # Unknown content (stored in a loop, say): later loads, until a store, read this one.
+        known = comps or [None] * local.width
+        state[(local, element)] = [c if c is not None else component(Src(inst.result), i)
+                                   for i, c in enumerate(known)]
         return None
     return pieces_to_value(comps, inst)
 

@@ -18,6 +18,7 @@ from dataclasses import replace
 from .. import ir
 from ..ir import Block, If, Inst, Loop, Src, Value
 from ..ops import COMPARE_OPS
+from .ranges import nonnegative
 from .util import (PassContext, const_src, const_values, definitions, is_const, negate, new_inst, substitute,
                    use_counts, widen)
 
@@ -44,12 +45,71 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
         for item in block.items:
             if (isinstance(item, Inst) and item.op in COMPARE_OPS and item.result not in if_only
                     and counts.get(item.result, 0) > 0):
-                items += _expand_compare(item, ctx)
+                items += _expand_compare(item, ctx, defs)
                 changed = True
                 continue
             items.append(item)
         block.items = items
-    return _select_peepholes(program) or changed
+    changed |= _select_peepholes(program)
+    return _fold_into_literal_selects(program) or changed
+
+
+def _fold_into_literal_selects(program: ir.Program) -> bool:
+    """Arithmetic with literals on a tree of selects between literals is done on the literals::
+
+        %2 = cmp %p, 0.15, 0.4 ; %3 = cmp %q, %2, 0.7   ->   %2 = cmp %p, 1.1, 2.1
+        %4 = mad %3, 4.0, 0.5                            ->   %3 = cmp %q, %2, 3.3
+
+    (es100_toon's ``floor(level * 4.0 + 0.5)`` after an else-if chain: fxc's listing selects
+    1.1 / 2.1 / 3.3 / 4.5.)  Every select of the tree must be read only by the tree.
+    """
+    from .fold import evaluate_const
+
+    counts = use_counts(program)
+    defs = definitions(program)
+    mapping: dict[Value, Src] = {}
+    for inst in ir.instructions(program.body):
+        if inst.op not in ("add", "mul", "mad") or inst.result is None or inst.result.width != 1:
+            continue
+        trees = [i for i, a in enumerate(inst.args) if const_values(a) is None]
+        if len(trees) != 1:
+            continue
+        pos = trees[0]
+        tree = inst.args[pos]
+        if isinstance(tree.ref, Value) and tree.ref in mapping and tree.swizzle is None and not tree.neg \
+                and not tree.abs:  # (x * 4) + 0.5: the mul already went into the tree
+            tree = mapping[tree.ref]
+            inst.args = inst.args[:pos] + (tree,) + inst.args[pos + 1:]
+        if not _literal_tree(tree, defs, counts):
+            continue
+        counts[tree.ref] = counts.get(tree.ref, 0) - 1 + counts.get(inst.result, 0)
+
+        def apply(value: Src, inst=inst, pos=pos) -> Src:
+            args = list(inst.args)
+            args[pos] = value
+            return evaluate_const(inst.op, tuple(args), inst.sat, 1)
+
+        mapping[inst.result] = _map_leaves(inst.args[pos], defs, apply)
+    return substitute(program, mapping)
+
+
+def _literal_tree(src: Src, defs: dict, counts: dict, depth: int = 0) -> bool:
+    """A literal, or a once-read scalar select (no modifiers) of literal trees."""
+    if const_values(src) is not None:
+        return src.width == 1
+    inst = defs.get(src.ref) if isinstance(src.ref, Value) else None
+    if (inst is None or inst.op != "cmp" or inst.sat or src.neg or src.abs or inst.result.width != 1
+            or counts.get(inst.result, 0) != 1 or depth > 16):
+        return False
+    return all(_literal_tree(a, defs, counts, depth + 1) for a in inst.args[1:])
+
+
+def _map_leaves(src: Src, defs: dict, fn) -> Src:
+    if const_values(src) is not None:
+        return fn(src)
+    inst = defs[src.ref]
+    inst.args = (inst.args[0], _map_leaves(inst.args[1], defs, fn), _map_leaves(inst.args[2], defs, fn))
+    return src
 
 
 def _select_peepholes(program: ir.Program) -> bool:
@@ -159,7 +219,7 @@ def _compares_read_only_by_ifs(program: ir.Program, ctx: PassContext) -> set:
     return read_by_if - read_by_inst
 
 
-def _difference(compare: Inst, ctx: PassContext, *, equality: bool) -> tuple[list[Inst], Src]:
+def _difference(compare: Inst, ctx: PassContext, defs: dict, *, equality: bool) -> tuple[list[Inst], Src]:
     """Instructions computing the value whose sign decides ``compare``, and that value."""
     a, b = compare.args
     out: list[Inst] = []
@@ -174,6 +234,8 @@ def _difference(compare: Inst, ctx: PassContext, *, equality: bool) -> tuple[lis
         d = Src(sub.result)
     if not equality:
         return out, d
+    if not out and nonnegative(d, defs):  # x == 0 with x >= 0 is -x >= 0: no square (fxc)
+        return out, negate(d)
     if ctx.abs_modifier:
         return out, replace(d, abs=True, neg=True)
     square = new_inst("mul", (d, d), d.width, span=compare.span)
@@ -196,15 +258,15 @@ def _fuse_select(item: Inst, defs: dict[Value, Inst], ctx: PassContext) -> list[
     if compare.result.width > 1 and pred.swizzle is not None:
         return [item]
     # cmp(-s, x, y) = s ? y : x
-    pre, d = _difference(compare, ctx, equality=compare.op in ("seq", "sne"))
+    pre, d = _difference(compare, ctx, defs, equality=compare.op in ("seq", "sne"))
     ge, lt = _decide(compare.op, y, x)
     width = item.result.width
     item.args = (widen(d, width), widen(ge, width), widen(lt, width))
     return pre + [item]
 
 
-def _expand_compare(item: Inst, ctx: PassContext) -> list[Inst]:
-    pre, d = _difference(item, ctx, equality=item.op in ("seq", "sne"))
+def _expand_compare(item: Inst, ctx: PassContext, defs: dict) -> list[Inst]:
+    pre, d = _difference(item, ctx, defs, equality=item.op in ("seq", "sne"))
     ge, lt = _decide(item.op, const_src([1.0]), const_src([0.0]))
     width = item.result.width
     item.op = "cmp"

@@ -15,8 +15,8 @@ void main()
     float l11_depth = 0.0;
     float l12_bestDepth = 0.0;
     float l13_i = 0.0;
-    float l31_size = 0.0;
-    float l32_i = 0.0;
+    float l30_size = 0.0;
+    float l31_i = 0.0;
     o_color0 = vec4(0.0);
     vec3 v1 = tsE;  // %1:3 = input name=tsE
     float v2 = bumpScale;  // %2:1 = uniform name=bumpScale, register=0
@@ -48,60 +48,55 @@ void main()
         float v23 = v17 + (-v20);  // %23:1 = add %17, -%20
         float v24 = (v23 >= 0.0 ? 1.0 : 0.0);  // %24:1 = cmp %23, 1.0, 0.0
         float v25 = (v22 >= 0.0 ? 0.0 : v24);  // %25:1 = cmp %22, 0.0, %24
-        float v26 = l12_bestDepth;  // %26:1 = load local=$bestDepth.12
-        float v27 = ((-v25) >= 0.0 ? v26 : v17);  // %27:1 = cmp -%25, %26, %17
-        l12_bestDepth = v27;  // store local=$bestDepth.12, %27
+        float v26 = ((-v25) >= 0.0 ? v21 : v17);  // %26:1 = cmp -%25, %21, %17
+        l12_bestDepth = v26;  // store local=$bestDepth.12, %26
         // continuing
-        float v28 = l13_i;  // %28:1 = load local=$i.13
-        float v29 = v28 + 1.0;  // %29:1 = add %28, 1.0
-        l13_i = v29;  // store local=$i.13, %29
+        float v27 = l13_i;  // %27:1 = load local=$i.13
+        float v28 = v27 + 1.0;  // %28:1 = add %27, 1.0
+        l13_i = v28;  // store local=$i.13, %28
     }
-    float v30 = l12_bestDepth;  // %30:1 = load local=$bestDepth.12
-    l11_depth = v30;  // store local=$depth.11, %30
-    l31_size = 0.0625;  // store local=$size.31, 0.0625
-    l32_i = 0.0;  // store local=$i.32, 0.0
+    float v29 = l12_bestDepth;  // %29:1 = load local=$bestDepth.12
+    l11_depth = v29;  // store local=$depth.11, %29
+    l30_size = 0.0625;  // store local=$size.30, 0.0625
+    l31_i = 0.0;  // store local=$i.31, 0.0
     for (;;) {  // loop trips=6 max=6
-        float v33 = l32_i;  // %33:1 = load local=$i.32
-        float v34 = float(v33 >= 6.0);  // %34:1 = sge %33, 6.0
-        if (v34 != 0.0) {
+        float v32 = l31_i;  // %32:1 = load local=$i.31
+        float v33 = float(v32 >= 6.0);  // %33:1 = sge %32, 6.0
+        if (v33 != 0.0) {
             break;
         }
-        float v35 = l31_size;  // %35:1 = load local=$size.31
-        float v36 = v35 * 0.5;  // %36:1 = mul %35, 0.5
-        l31_size = v36;  // store local=$size.31, %36
-        float v37 = l11_depth;  // %37:1 = load local=$depth.11
-        vec2 v38 = (-v10) * vec2(v37) + v3;  // %38:2 = mad -%10, %37.xx, %3
-        vec4 v39 = texture(normalBumpMap, v38);  // %39:4 = texld dim=2d, sampler=normalBumpMap, %38
-        float v40 = 1.0 + (-v39.w);  // %40:1 = add 1.0, -%39.w
-        float v41 = l11_depth;  // %41:1 = load local=$depth.11
-        float v42 = l11_depth;  // %42:1 = load local=$depth.11
-        float v43 = l12_bestDepth;  // %43:1 = load local=$bestDepth.12
-        float v44 = v41 + (-v40);  // %44:1 = add %41, -%40
-        float v45 = (v44 >= 0.0 ? v42 : v43);  // %45:1 = cmp %44, %42, %43
-        l12_bestDepth = v45;  // store local=$bestDepth.12, %45
-        float v46 = l11_depth;  // %46:1 = load local=$depth.11
-        float v47 = v46 + (-v35);  // %47:1 = add %46, -%35
-        float v48 = l11_depth;  // %48:1 = load local=$depth.11
-        float v49 = (v44 >= 0.0 ? v47 : v48);  // %49:1 = cmp %44, %47, %48
-        l11_depth = v49;  // store local=$depth.11, %49
-        float v50 = v49 + v36;  // %50:1 = add %49, %36
-        l11_depth = v50;  // store local=$depth.11, %50
+        float v34 = l30_size;  // %34:1 = load local=$size.30
+        float v35 = v34 * 0.5;  // %35:1 = mul %34, 0.5
+        l30_size = v35;  // store local=$size.30, %35
+        float v36 = l11_depth;  // %36:1 = load local=$depth.11
+        vec2 v37 = (-v10) * vec2(v36) + v3;  // %37:2 = mad -%10, %36.xx, %3
+        vec4 v38 = texture(normalBumpMap, v37);  // %38:4 = texld dim=2d, sampler=normalBumpMap, %37
+        float v39 = 1.0 + (-v38.w);  // %39:1 = add 1.0, -%38.w
+        float v40 = l12_bestDepth;  // %40:1 = load local=$bestDepth.12
+        float v41 = v36 + (-v34);  // %41:1 = add %36, -%34
+        float v42 = v36 + (-v39);  // %42:1 = add %36, -%39
+        float v43 = (v42 >= 0.0 ? v41 : v36);  // %43:1 = cmp %42, %41, %36
+        l11_depth = v43;  // store local=$depth.11, %43
+        float v44 = (v42 >= 0.0 ? v36 : v40);  // %44:1 = cmp %42, %36, %40
+        l12_bestDepth = v44;  // store local=$bestDepth.12, %44
+        float v45 = v43 + v35;  // %45:1 = add %43, %35
+        l11_depth = v45;  // store local=$depth.11, %45
         // continuing
-        float v51 = l32_i;  // %51:1 = load local=$i.32
-        float v52 = v51 + 1.0;  // %52:1 = add %51, 1.0
-        l32_i = v52;  // store local=$i.32, %52
+        float v46 = l31_i;  // %46:1 = load local=$i.31
+        float v47 = v46 + 1.0;  // %47:1 = add %46, 1.0
+        l31_i = v47;  // store local=$i.31, %47
     }
-    float v53 = l12_bestDepth;  // %53:1 = load local=$bestDepth.12
-    vec2 v54 = (-v10) * vec2(v53) + v3;  // %54:2 = mad -%10, %53.xx, %3
-    vec4 v55 = texture(normalBumpMap, v54);  // %55:4 = texld dim=2d, sampler=normalBumpMap, %54
-    vec3 v56 = v55.xyz * vec3(2.0) + vec3(-1.0);  // %56:3 = mad %55.xyz, (2.0, 2.0, 2.0), -1.0
-    vec3 v57 = v56 * min(1.0 / sqrt(dot(v56, v56)), 3.4028235e+38);  // %57:3 = nrm %56
-    vec4 v58 = texture(colorMap, v54);  // %58:4 = texld dim=2d, sampler=colorMap, %54
-    vec3 v59 = v4 * min(1.0 / sqrt(dot(v4, v4)), 3.4028235e+38);  // %59:3 = nrm %4
-    float v60 = dot(v57, v59);  // %60:1 = dp3 %57, %59
-    float v61 = max(v60, 0.0);  // %61:1 = max %60, 0.0
-    vec3 v62 = v6 * vec3(v61) + vec3(v5);  // %62:3 = mad %6, %61.xxx, %5
-    vec3 v63 = v58.xyz * v62;  // %63:3 = mul %58.xyz, %62
-    vec4 v64 = vec4(v63, v58.w);  // %64:4 = vec %63, %58.w
-    o_color0 = v64;  // output target=color0, %64
+    float v48 = l12_bestDepth;  // %48:1 = load local=$bestDepth.12
+    vec2 v49 = (-v10) * vec2(v48) + v3;  // %49:2 = mad -%10, %48.xx, %3
+    vec4 v50 = texture(normalBumpMap, v49);  // %50:4 = texld dim=2d, sampler=normalBumpMap, %49
+    vec3 v51 = v50.xyz * vec3(2.0) + vec3(-1.0);  // %51:3 = mad %50.xyz, (2.0, 2.0, 2.0), -1.0
+    vec3 v52 = v51 * min(1.0 / sqrt(dot(v51, v51)), 3.4028235e+38);  // %52:3 = nrm %51
+    vec4 v53 = texture(colorMap, v49);  // %53:4 = texld dim=2d, sampler=colorMap, %49
+    vec3 v54 = v4 * min(1.0 / sqrt(dot(v4, v4)), 3.4028235e+38);  // %54:3 = nrm %4
+    float v55 = dot(v52, v54);  // %55:1 = dp3 %52, %54
+    float v56 = max(v55, 0.0);  // %56:1 = max %55, 0.0
+    vec3 v57 = v6 * vec3(v56) + vec3(v5);  // %57:3 = mad %6, %56.xxx, %5
+    vec3 v58 = v53.xyz * v57;  // %58:3 = mul %53.xyz, %57
+    vec4 v59 = vec4(v58, v53.w);  // %59:4 = vec %58, %53.w
+    o_color0 = v59;  // output target=color0, %59
 }
