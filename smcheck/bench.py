@@ -593,12 +593,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def settings_from_args(args: argparse.Namespace) -> Settings:
     quick = bool(args.quick)
-    steps = args.reference_steps or (256 if quick else 1024)
+    steps = args.reference_steps if args.reference_steps is not None else (256 if quick else 1024)
     if steps < 1 or (steps > REFERENCE_INNER and steps % REFERENCE_INNER):
         raise SmcheckError.at(None, f"--reference-steps {steps}: use a multiple of {REFERENCE_INNER} (at most 255 x 64)", "E-usage")
     if steps // REFERENCE_INNER > 255:
         raise SmcheckError.at(None, f"--reference-steps {steps}: at most {255 * REFERENCE_INNER}", "E-usage")
-    resolution = args.resolution or (32 if quick else 256)
+    resolution = args.resolution if args.resolution is not None else (32 if quick else 256)
     if resolution < 2 or resolution > 4096:
         raise SmcheckError.at(None, f"--resolution {resolution}: use 2 to 4096", "E-usage")
     frames = args.frames if args.frames is not None else (2 if quick else 10)
@@ -617,10 +617,12 @@ def main_bench(args: argparse.Namespace) -> int:
     for surface, ref in report["references"].items():
         seconds = ", ".join(f"{rule} LOD {s:.2f} s" for rule, s in ref["seconds"].items())
         print(f"reference {surface}: {ref['steps']} + 16 binary steps, fp64 interpreter: {seconds}")
+    from .cli import replace_files, text_writer  # temp file + rename: a failed write keeps the old file
+
     if args.json:
-        Path(args.json).write_text(to_json(report) + "\n", encoding="utf-8")
+        replace_files([(Path(args.json), text_writer(to_json(report) + "\n"))])
     if args.markdown:
-        Path(args.markdown).write_text(render_markdown(report), encoding="utf-8")
+        replace_files([(Path(args.markdown), text_writer(render_markdown(report)))])
     if args.plots:
         for path in write_plots(report, Path(args.plots)):
             print(f"wrote {path}")

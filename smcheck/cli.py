@@ -52,7 +52,10 @@ def expand_paths(paths: Sequence[str]) -> list[Path]:
     for raw in paths:
         p = Path(raw)
         if p.is_dir():
-            files += sorted(f for f in p.rglob("*") if f.suffix in SHADER_SUFFIXES and f.is_file())
+            found = sorted(f for f in p.rglob("*") if f.suffix in SHADER_SUFFIXES and f.is_file())
+            if not found:
+                raise UsageError(f"{raw}: folder holds no shader files ({', '.join(SHADER_SUFFIXES)})")
+            files += found
         elif p.exists():
             files.append(p)
         else:
@@ -164,8 +167,7 @@ def print_diagnostics(diagnostics) -> None:
             except (OSError, UnicodeDecodeError):
                 sources[name] = ""
     for diag in diagnostics:
-        text = format_diagnostic(diag, sources)
-        print(text if diag.span else f"smcheck: {text}", file=sys.stderr)
+        print(format_diagnostic(diag, sources), file=sys.stderr)
 
 
 def print_warnings(warnings) -> None:
@@ -174,64 +176,106 @@ def print_warnings(warnings) -> None:
 
 
 def planned_outputs(args: argparse.Namespace, names: Sequence[str]) -> dict[str, Path]:
-    """The output paths asked for, checked before any work: their folder must exist."""
+    """The output paths asked for, checked before any work (a long run must not end in 'cannot
+    write'): the folder must exist and take a new file, the name must not be a folder."""
     outputs = {}
     for name in names:
         value = getattr(args, name, None)
-        if not value:
+        if value is None:
             continue
+        if not value:
+            raise UsageError(f"--{name.replace('_', '-')}: expected a file name, got an empty string")
         path = Path(value)
-        folder = path.parent if str(path.parent) else Path(".")
-        if not folder.is_dir():
-            raise CliError(f"{value}: folder {folder} does not exist")
-        if path.is_dir():
-            raise CliError(f"{value}: is a folder, expected a file name")
+        check_writable(path, value)
         outputs[name] = path
     return outputs
 
 
-def _replace_atomically(path: Path, write, suffix: str | None = None) -> None:
-    """``write(tmp_path)`` into a temporary file in the same folder, then rename it to ``path``:
-    a failed run never leaves a half-written file or overwrites the user's old one."""
+def check_writable(path: Path, shown: str | Path, folder_ok: bool = False) -> None:
+    """CliError unless a new file can be created next to ``path`` (and ``path`` is no folder).
+    With ``folder_ok``, ``path`` is a folder of outputs, made if missing: its nearest existing
+    ancestor must be a folder that takes new files."""
     import tempfile
 
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix or path.suffix, dir=path.parent)
-    os.close(fd)
+    folder = path.parent
+    if folder_ok:
+        folder = path
+        while not folder.exists() and folder != folder.parent:
+            folder = folder.parent
+        if folder.is_file():
+            raise CliError(f"{shown}: {folder} is a file, not a folder")
+    if not folder.exists():
+        raise CliError(f"{shown}: folder {folder} does not exist")
+    if not folder.is_dir():
+        raise CliError(f"{shown}: {folder} is a file, not a folder")
+    if not folder_ok and path.is_dir():
+        raise CliError(f"{shown}: is a folder, expected a file name")
+    try:  # the only reliable test (root ignores modes; read-only mounts and /proc refuse anyway)
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=".smcheck-probe-"):
+            pass
+    except OSError as exc:
+        raise CliError(f"{shown}: cannot write into {folder}: {exc.strerror or exc}") from None
+
+
+def replace_files(writers: Sequence[tuple[Path, object]]) -> None:
+    """Each ``write(tmp_path)`` fills a temporary file beside its target; only when every one
+    has succeeded are they renamed onto the targets.  A failed run never leaves a half-written
+    file, and never replaces one of the user's files while another output failed."""
+    import tempfile
+
+    staged: list[tuple[str, Path]] = []
     try:
-        write(tmp)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; outputs get the usual mode
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        for path, write in writers:
+            fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent)
+            os.close(fd)
+            staged.append((tmp, path))
+            write(tmp)
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; outputs get the usual mode
+        for tmp, path in staged:
+            os.replace(tmp, path)
+    except OSError as exc:
+        raise CliError(f"{path}: cannot write: {exc.strerror or exc}") from None
+    finally:
+        for tmp, _ in staged:
+            Path(tmp).unlink(missing_ok=True)
 
 
-def write_png(path: Path, image) -> None:
+def png_writer(image):
     """Float RGBA (NaN = transparent, compare.save_png's conversion) or uint8 RGB(A) as PNG."""
     from .compare import save_png
 
-    _replace_atomically(path, lambda tmp: save_png(tmp, image), suffix=".png")
+    return lambda tmp: save_png(tmp, image)
 
 
-def write_npy(path: Path, image) -> None:
+def npy_writer(image):
     import numpy as np
 
     def save(tmp: str) -> None:
         with open(tmp, "wb") as handle:
             np.save(handle, np.ascontiguousarray(image, np.float32))
 
-    _replace_atomically(path, save)
+    return save
+
+
+def text_writer(text: str):
+    return lambda tmp: Path(tmp).write_text(text, encoding="utf-8")
+
+
+def write_png(path: Path, image) -> None:
+    replace_files([(path, png_writer(image))])
 
 
 def write_outputs(outputs: dict[str, Path], color, heat=None) -> None:
+    writers = []
     if "output" in outputs:
-        write_png(outputs["output"], color)
+        writers.append((outputs["output"], png_writer(color)))
     if "npy" in outputs:
-        write_npy(outputs["npy"], color)
+        writers.append((outputs["npy"], npy_writer(color)))
     if "heatmap" in outputs and heat is not None:
-        write_png(outputs["heatmap"], heatmap_image(*heat))
+        writers.append((outputs["heatmap"], png_writer(heatmap_image(*heat))))
+    replace_files(writers)
 
 
 def heatmap_image(*counts):
@@ -263,6 +307,10 @@ def nanmax(values) -> float:
 def load_scene_or_fail(path: str):
     from .scene import load_scene
 
+    if not path:
+        raise UsageError("expected a scene file name, got an empty string")
+    if Path(path).is_dir():
+        raise CliError(f"{path}: is a folder, expected a scene file (.toml)")
     if not Path(path).is_file():
         raise CliError(f"{path}: no such scene file")
     return load_scene(path)
@@ -275,7 +323,25 @@ def render(scene, defines, shader: str | None = None, time_frames: int = 0):
 
     if shader is not None:
         scene = replace(scene, shader_path=Path(shader))
+    check_scene_against_shader(scene, defines)
     return render_scene(scene, defines=defines, time_frames=time_frames)
+
+
+def check_scene_against_shader(scene, defines) -> None:
+    """The checks ``smcheck run`` makes before it runs (shader errors, a uniform the shader lacks,
+    a varying with no source), for the GPU path too: render_scene does not make them, and the
+    driver would silently ignore an unknown uniform.  Warnings are printed, errors raised."""
+    from .diagnostics import SmcheckError
+    from .frontend import load_shader, shader_interface
+    from .scene import validate_against_shader
+
+    frontend = load_shader(scene.shader_path, {**scene.defines, **(defines or {})})
+    problems = list(frontend.sink.items)
+    if frontend.ok:
+        problems += validate_against_shader(scene, *shader_interface(frontend.unit))
+    if any(d.severity == "error" for d in problems) or not frontend.ok:
+        raise SmcheckError(problems)
+    print_warnings(problems)
 
 
 def image_from_spec(spec: str, defines: dict[str, str]):
@@ -283,6 +349,10 @@ def image_from_spec(spec: str, defines: dict[str, str]):
     kind, sep, rest = spec.partition(":")
     if sep and kind in ("run", "render"):
         scene_path, _, shader = rest.partition("@")
+        if not scene_path:
+            raise UsageError(f"{spec}: expected a scene file after '{kind}:'")
+        if shader and Path(shader).is_dir():
+            raise CliError(f"{spec}: {shader} is a folder, expected a shader file")
         if shader and not Path(shader).is_file():
             raise CliError(f"{spec}: no such shader file {shader}")
         scene = load_scene_or_fail(scene_path)
@@ -299,16 +369,26 @@ def image_from_spec(spec: str, defines: dict[str, str]):
 def load_npy(path: str):
     import numpy as np
 
+    if Path(path).is_dir():
+        raise CliError(f"{path}: is a folder, expected an .npy file")
     if not Path(path).is_file():
         raise CliError(f"{path}: no such file (expected run:SCENE, render:SCENE[@SHADER] or an .npy file)")
     try:
-        image = np.load(path, allow_pickle=False)
+        image = np.load(path, allow_pickle=False)  # never unpickle a file someone handed us
     except (ValueError, OSError, EOFError) as exc:
         raise CliError(f"{path}: not a readable .npy file ({exc})") from None
+    if not isinstance(image, np.ndarray):  # an .npz archive under another name
+        image.close()
+        raise CliError(f"{path}: is an .npz archive, expected one array saved with numpy.save")
     if image.ndim == 2:
         image = image[..., None]
     if image.ndim != 3 or not 1 <= image.shape[2] <= 4 or not np.issubdtype(image.dtype, np.floating):
         raise CliError(f"{path}: expected a float (height, width, 4) image, got {image.dtype} {image.shape}")
+    if image.size == 0:
+        raise CliError(f"{path}: the image has no pixels ({image.shape[1]}x{image.shape[0]})")
+    if np.isinf(image).any():
+        row, col = (int(i) for i in np.argwhere(np.isinf(image))[0][:2])
+        raise CliError(f"{path}: holds an infinite value at row {row} col {col} (images hold finite values, NaN off the quad)")
     return image.astype(np.float32, copy=False)
 
 
@@ -378,14 +458,25 @@ def cmd_compare(args: argparse.Namespace) -> int:
         write_png(outputs["diff"], difference_image(a, b))
     if args.format == "json":
         data = result.to_json()
-        print(json.dumps({k: data[k] for k in ("pixels", "max_abs", "rmse", "psnr_db", "frac_over_1_255",
-                                                "coverage_mismatch", "worst")}, indent=2))
+        data = {k: data[k] for k in ("pixels", "max_abs", "rmse", "psnr_db", "frac_over_1_255", "coverage_mismatch", "worst")}
+        print(json.dumps(_finite_or_null(data), indent=2, allow_nan=False))
     else:
         print(comparison_text(args.a, args.b, result))
     if args.tolerance is not None and result.max_abs > args.tolerance:
         print(f"smcheck: max_abs {result.max_abs:.6g} exceeds --tolerance {args.tolerance:g}", file=sys.stderr)
         return EXIT_FAIL
     return EXIT_OK
+
+
+def _finite_or_null(value):
+    """JSON has no inf/NaN (a rendered image may hold inf): such numbers become null."""
+    import math
+
+    if isinstance(value, dict):
+        return {k: _finite_or_null(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_finite_or_null(v) for v in value]
+    return None if isinstance(value, float) and not math.isfinite(value) else value
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
@@ -402,25 +493,33 @@ def cmd_demo(args: argparse.Namespace) -> int:
 def cmd_bench(args: argparse.Namespace) -> int:
     from . import bench
 
+    planned_outputs(args, ("json", "markdown"))
+    if args.plots:
+        check_writable(Path(args.plots), args.plots, folder_ok=True)
     return _reporting_errors(bench.main_bench, args)
 
 
 def cmd_stress(args: argparse.Namespace) -> int:
     from . import stress
 
+    if args.json not in (None, "-"):
+        planned_outputs(args, ("json",))
+    if args.plots:
+        check_writable(Path(args.plots), args.plots, folder_ok=True)
     return _reporting_errors(stress.main, args)
 
 
 def _reporting_errors(command, args: argparse.Namespace) -> int:
-    """Run a sub-command whose user errors arrive as SmcheckError: print them, exit 1."""
-    from .diagnostics import SmcheckError, format_diagnostic
+    """Run a sub-command whose user errors arrive as SmcheckError: print them, exit 1 (2 when
+    every one is a bad option, code ``E-usage``)."""
+    from .diagnostics import SmcheckError
 
     try:
         return command(args)
     except SmcheckError as exc:
-        for diag in exc.diagnostics:
-            print(format_diagnostic(diag), file=sys.stderr)
-        return EXIT_FAIL
+        print_diagnostics(exc.diagnostics)
+        usage = exc.diagnostics and all(d.code == "E-usage" for d in exc.diagnostics)
+        return EXIT_USAGE if usage else EXIT_FAIL
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -525,12 +624,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = parser.parse_args(argv)
         if not getattr(args, "func", None):
-            parser.print_help(sys.stderr)
+            parser.print_usage(sys.stderr)
+            print("smcheck: error: no command given (smcheck --help lists them)", file=sys.stderr)
             return EXIT_USAGE
         return args.func(args)
     except UsageError as exc:
         print(f"smcheck: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
+    except SystemExit as exc:  # --help, --version: argparse has printed; return, do not exit
+        return exc.code if isinstance(exc.code, int) else EXIT_OK
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:
@@ -541,6 +643,6 @@ def main(argv: Sequence[str] | None = None) -> int:
             return handled
         print(f"smcheck: internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
         print("smcheck: this is a bug in smcheck; rerun with SMCHECK_TRACEBACK=1 to see where", file=sys.stderr)
-        if os.environ.get("SMCHECK_TRACEBACK"):
+        if os.environ.get("SMCHECK_TRACEBACK", "0") not in ("", "0"):
             traceback.print_exc(file=sys.stderr)
         return EXIT_INTERNAL

@@ -35,7 +35,10 @@ class Comparison:
     def to_json(self) -> dict:
         out = asdict(self)
         if math.isinf(out["psnr_db"]):
-            out["psnr_db"] = None  # JSON has no infinity; null = identical images
+            out["psnr_db"] = None  # JSON has no infinity; null = identical images (or max_abs is null)
+        for key in ("max_abs", "rmse"):
+            if math.isinf(out[key]):
+                out[key] = None  # an infinite difference (an image holds inf)
         return out
 
 
@@ -52,11 +55,12 @@ def compare_images(a: np.ndarray, b: np.ndarray, *, channels: int = 4, worst: in
     n = int(both.sum())
     if n == 0:
         return Comparison(0, 0.0, 0.0, math.inf, 0.0, mismatch)
-    diff = np.abs(a[both] - b[both])  # (n, C)
+    with np.errstate(invalid="ignore", over="ignore"):
+        diff = np.where(a[both] == b[both], 0.0, np.abs(a[both] - b[both]))  # (n, C); equal infinities differ by 0
+        mse = float(np.mean(diff**2))
     per_pixel = diff.max(axis=-1)
-    mse = float(np.mean(diff**2))
     rmse = math.sqrt(mse)
-    psnr = math.inf if mse == 0 else 10.0 * math.log10(1.0 / mse)
+    psnr = math.inf if mse == 0 else -math.inf if math.isinf(mse) else 10.0 * math.log10(1.0 / mse)
     return Comparison(
         pixels=n,
         max_abs=float(per_pixel.max()),

@@ -114,8 +114,9 @@ class SmcheckError(Exception):
 
 
 def format_diagnostic(diag: Diagnostic, sources: Mapping[str, str] | None = None) -> str:
-    """``file:line:col: severity: message`` followed by the source line and a caret."""
-    lines = [diag.headline()]
+    """``file:line:col: severity: message`` followed by the source line and a caret; a diagnostic
+    without a location reads ``smcheck: severity: message``, as command-line errors do."""
+    lines = [diag.headline() if diag.span else f"smcheck: {diag.headline()}"]
     excerpt = _excerpt(diag.span, sources) if sources is not None else None
     if excerpt:
         lines.extend(excerpt)
@@ -135,4 +136,26 @@ def _excerpt(span: Span | None, sources: Mapping[str, str]) -> list[str] | None:
     end_line, end_col = span.end()
     width = (end_col - span.column) if end_line == span.line else len(text) - start
     width = max(1, min(width, max(len(text) - start, 1)))
+    text, start, width = _clip(text, start, width)
     return ["    " + text, "    " + " " * start + "^" + "~" * (width - 1)]
+
+
+EXCERPT_WIDTH = 100  # longer source lines are shown as a window around the caret
+
+
+def _clip(text: str, start: int, width: int) -> tuple[str, int, int]:
+    """A window of a long line around ``start`` with ``...`` where text was cut, so a
+    minified one-line shader does not flood the terminal.
+
+        >>> _clip("x" * 300, 200, 3)[1:]
+        (43, 3)
+    """
+    if len(text) <= EXCERPT_WIDTH:
+        return text, start, width
+    left = max(0, min(start - 40, len(text) - EXCERPT_WIDTH))
+    window = text[left:left + EXCERPT_WIDTH]
+    prefix = "..." if left else ""
+    suffix = "..." if left + EXCERPT_WIDTH < len(text) else ""
+    start = start - left + len(prefix)
+    width = max(1, min(width, len(window) + len(prefix) - start))
+    return prefix + window + suffix, start, width

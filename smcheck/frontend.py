@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping
 
-from .diagnostics import DiagnosticSink, SmcheckError
+from .diagnostics import DiagnosticSink, SmcheckError, Span
 from . import glsl_ast as A
 
 
@@ -62,13 +62,39 @@ def load_shader(path: str | Path, defines: Mapping[str, str] | None = None) -> F
     """Read and compile a shader file; unreadable files become diagnostics, not exceptions."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        sink = DiagnosticSink()
-        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
-        sink.error(None, f"{path}: cannot read shader: {reason}", code="E-io")
-        return FrontendResult(str(path), {}, None, sink)
+        text = read_text_file(path, "shader")
+    except SmcheckError as exc:
+        return FrontendResult(str(path), {}, None, DiagnosticSink(list(exc.diagnostics)))
     return compile_source(text, str(path), defines)
+
+
+def read_text_file(path: str | Path, what: str) -> str:
+    r"""The UTF-8 text of a shader or scene file, else :class:`SmcheckError`: an unreadable file
+    names the reason, bytes that are not UTF-8 are located at their line and column.
+
+        >>> import os, tempfile
+        >>> with tempfile.NamedTemporaryFile("wb", suffix=".frag", delete=False) as f:
+        ...     _ = f.write(b"void main() {}\n// caf\xe9\n")
+        >>> try: read_text_file(f.name, "shader")
+        ... except SmcheckError as exc: print(exc.diagnostics[0].headline().replace(f.name, "x.frag"))
+        x.frag:2:7: error: not UTF-8 text: byte 0xe9 cannot be decoded (save the shader as UTF-8)
+        >>> os.unlink(f.name)
+    """
+    path = Path(path)
+    try:
+        data = path.read_bytes()
+    except IsADirectoryError:
+        raise SmcheckError.at(None, f"{path}: is a folder, expected a {what} file", code="E-io") from None
+    except OSError as exc:
+        raise SmcheckError.at(None, f"{path}: cannot read {what}: {exc.strerror or exc}", code="E-io") from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        before = data[: exc.start]
+        line = before.count(b"\n") + 1
+        column = len(before[before.rfind(b"\n") + 1:].decode("utf-8", "replace")) + 1
+        message = f"not UTF-8 text: byte 0x{data[exc.start]:02x} cannot be decoded (save the {what} as UTF-8)"
+        raise SmcheckError.at(Span(str(path), line, column), message, code="E-encoding") from None
 
 
 def shader_interface(unit) -> tuple[dict[str, str], dict[str, str], dict[str, str]]:

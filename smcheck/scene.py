@@ -15,12 +15,14 @@ key's line and column from the raw text.  Checks that need the shader's interfac
 from __future__ import annotations
 
 import difflib
+import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
 from .diagnostics import Diagnostic, DiagnosticSink, SmcheckError, Span
+from .images import MAX_SIDE
 
 try:  # Python >= 3.11
     import tomllib
@@ -44,7 +46,7 @@ ATTRIBUTE_TYPES: dict[str, str] = {
 }
 SAMPLER_TYPES = ("sampler2D", "samplerCube", "sampler3D")
 MAX_RESOLUTION = 8192
-MAX_TEXTURE_SIZE = 4096
+MAX_TEXTURE_SIZE = MAX_SIDE  # images.py checks image files against the same limit
 DEFAULT_BUMP_SCALE = 0.05
 
 
@@ -197,6 +199,8 @@ class _Bad(Exception):
 def _number(v: Any) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise _Bad(f"expected a number, got {_describe(v)}")
+    if not math.isfinite(v):  # TOML allows nan and inf; no scene quantity may be either
+        raise _Bad(f"expected a finite number, got {v}")
     return float(v)
 
 
@@ -212,7 +216,8 @@ def _numbers(n: int) -> Callable[[Any], tuple[float, ...]]:
 def _positive_ints(n: int, limit: int) -> Callable[[Any], tuple[int, ...]]:
     def check(v: Any) -> tuple[int, ...]:
         if not isinstance(v, list) or len(v) != n or not all(_is_int(x) and 0 < x <= limit for x in v):
-            raise _Bad(f"expected an array of {n} integers in 1..{limit}, got {_describe(v)}")
+            got = _describe(v) if not isinstance(v, list) or len(v) != n else _toml(v)
+            raise _Bad(f"expected an array of {n} integers in 1..{limit}, got {got}")
         return tuple(v)
 
     return check
@@ -255,9 +260,13 @@ def _fov(v: Any) -> float:
 
 
 def _uniform_value(v: Any) -> Any:
+    if isinstance(v, float) and not math.isfinite(v):
+        raise _Bad(f"expected a finite number, got {v}")
     if isinstance(v, (bool, int, float, str)):  # a string names a scene quantity (resolved later)
         return v
     if isinstance(v, list) and 1 <= len(v) <= 16 and all(isinstance(x, (bool, int, float)) for x in v):
+        if not all(math.isfinite(x) for x in v):
+            raise _Bad(f"expected finite numbers, got {_toml(v)}")
         return tuple(v)
     raise _Bad(f"expected a number, a boolean, an array of up to 16 of them or a scene quantity name, got {_describe(v)}")
 
@@ -268,6 +277,15 @@ def _define_value(v: Any) -> str:
     if isinstance(v, (int, float, str)):
         return str(v)
     raise _Bad(f"expected a number, a boolean or a string, got {_describe(v)}")
+
+
+def _toml(v: Any) -> str:
+    """A value as written in TOML (``[0, 16]``, ``nan``), for messages."""
+    if isinstance(v, list):
+        return "[" + ", ".join(_toml(x) for x in v) + "]"
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return repr(v) if isinstance(v, str) else str(v)
 
 
 def _is_int(v: Any) -> bool:
@@ -392,7 +410,7 @@ def parse_scene(text: str, filename: str, base_dir: Path | None = None, sink: Di
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise SmcheckError(_toml_error(exc, filename)) from None
+        raise SmcheckError(_toml_error(exc, filename, text)) from None
     spans = {k: Span(filename, line, col) for k, (line, col) in key_positions(text).items()}
     reader = _Reader(filename, spans, sink)
     top = reader.fields(data, (), TOP_KEYS)
@@ -400,7 +418,9 @@ def parse_scene(text: str, filename: str, base_dir: Path | None = None, sink: Di
         sink.error(Span(filename, 1, 1), "missing required key 'shader' (the fragment shader to render)", code="E-scene-missing")
     shader = top.get("shader")
     shader_path = resolve_shader(shader, base_dir) if shader else None
-    if shader and shader_path is None:
+    if shader and shader_path is None and (base_dir / shader).is_dir():
+        reader.error(("shader",), f"shader: {shader!r} is a folder, expected a shader file", "E-scene-file")
+    elif shader and shader_path is None:
         reader.error(("shader",), f"shader: no file {shader!r} next to the scene nor among the shipped shaders ({shipped_shader_dir()})", "E-scene-file")
     scene = Scene(
         path=Path(filename),
@@ -427,21 +447,24 @@ def parse_scene(text: str, filename: str, base_dir: Path | None = None, sink: Di
 
 def load_scene(path: str | Path, sink: DiagnosticSink | None = None) -> Scene:
     """Read and validate a scene file (see :func:`parse_scene`)."""
+    from .frontend import read_text_file
+
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
-        raise SmcheckError.at(None, f"{path}: cannot read scene: {reason}", code="E-io") from None
+    text = read_text_file(path, "scene")
     return parse_scene(text, str(path), path.parent, sink)
 
 
-def _toml_error(exc: Exception, filename: str) -> Diagnostic:
+def _toml_error(exc: Exception, filename: str, text: str | None = None) -> Diagnostic:
     message = str(exc)
     found = re.search(r"\(at line (\d+), column (\d+)\)", message)
+    at_end = re.search(r"\(at end of document\)", message)
     if found:
         message = message[: found.start()].strip()
         span = Span(filename, int(found.group(1)), int(found.group(2)))
+    elif at_end and text is not None:  # point after the last character, where the parser gave up
+        message = message[: at_end.start()].strip() + " at the end of the file"
+        lines = text.splitlines() or [""]
+        span = Span(filename, len(lines), len(lines[-1]) + 1)
     else:
         span = Span(filename, 1, 1)
     return Diagnostic("error", span, f"TOML syntax error: {message}", "E-scene-syntax")
@@ -509,6 +532,8 @@ def _check_geometry(reader: _Reader, scene: Scene) -> None:
     if min(scene.quad.size) <= 0:
         reader.error(("quad", "size"), "quad.size: both sides must be positive", "E-scene-value")
         return
+    if 0.0 in scene.quad.uv_scale:
+        reader.error(("quad", "uv_scale"), "quad.uv_scale: must not be 0 (the texture would be squeezed to a line)", "E-scene-value")
     depths = corner_depths(scene)
     if min(depths) <= 1e-6 * max(1.0, max(depths)):
         reader.error(("camera", "eye"), "camera: every corner of the quad must lie in front of the eye", "E-scene-value")

@@ -825,7 +825,9 @@ def main(args) -> int:
         if to_stdout:
             print(text)
         else:
-            Path(args.json).write_text(text + "\n", encoding="utf-8")
+            from .cli import replace_files, text_writer  # temp file + rename: a failed write keeps the old file
+
+            replace_files([(Path(args.json), text_writer(text + "\n"))])
     if not to_stdout:
         print_table(results, show_stable=args.all)
         for line in report["violations"]:
