@@ -89,7 +89,7 @@ def test_demo_writes_four_labelled_panels(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("argv, code, message", [
-    (["run", "missing.toml"], 1, "smcheck: error: missing.toml: no such scene file"),
+    (["run", "missing.toml"], 2, "smcheck: error: missing.toml: no such scene file"),
     (["run", "{scene}", "--precision", "fp8"], 2, "smcheck: error: argument --precision: invalid choice: 'fp8'"),
     (["run", "{scene}", "--profile", "ps_9_9"], 2, "invalid choice: 'ps_9_9'"),
     (["run", "{scene}", "-o", "{tmp}/no/such/dir/x.png"], 1, "does not exist"),

@@ -214,7 +214,7 @@ def test_binary_or_empty_scene_file(tmp_path, capsys, data, expected):
 def test_scene_path_that_is_a_folder(tmp_path, capsys):
     (tmp_path / "s.toml").mkdir()
     code, _, err = smcheck(capsys, "run", tmp_path / "s.toml")
-    assert code == 1 and err.strip() == f"smcheck: error: {tmp_path / 's.toml'}: is a folder, expected a scene file (.toml)"
+    assert code == 2 and err.strip() == f"smcheck: error: {tmp_path / 's.toml'}: is a folder, expected a scene file (.toml)"
 
 
 def test_scene_shader_that_is_not_utf8_is_located(tmp_path, capsys):
@@ -277,18 +277,18 @@ def test_compare_json_with_an_infinite_difference_stays_json():
     assert compare_images(b, b.copy()).max_abs == 0.0  # equal infinities do not differ
 
 
-@pytest.mark.parametrize("spec, expected", [
-    ("run:{tmp}/bad.toml", "bad.toml:2:19: error: TOML syntax error"),
-    ("run:{tmp}/nosuch.toml", "smcheck: error: {tmp}/nosuch.toml: no such scene file"),
-    ("run:{scene}@{tmp}/missing.frag", "no such shader file"),
-    ("run:{scene}@{tmp}", "is a folder, expected a shader file"),
+@pytest.mark.parametrize("spec, status, expected", [
+    ("run:{tmp}/bad.toml", 1, "bad.toml:2:19: error: TOML syntax error"),
+    ("run:{tmp}/nosuch.toml", 2, "smcheck: error: {tmp}/nosuch.toml: no such scene file"),
+    ("run:{scene}@{tmp}/missing.frag", 1, "no such shader file"),
+    ("run:{scene}@{tmp}", 1, "is a folder, expected a shader file"),
 ])
-def test_compare_with_a_bad_run_spec(tmp_path, capsys, spec, expected):
+def test_compare_with_a_bad_run_spec(tmp_path, capsys, spec, status, expected):
     (tmp_path / "bad.toml").write_text('shader = "ps20/normal_map.frag"\nresolution = [4, 4\n')
     np.save(tmp_path / "a.npy", np.zeros((16, 16, 4), np.float32))
     args = [spec.format(tmp=tmp_path, scene=scene(tmp_path)), tmp_path / "a.npy"]
     code, _, err = smcheck(capsys, "compare", *args)
-    assert code == 1 and expected.format(tmp=tmp_path) in err
+    assert code == status and expected.format(tmp=tmp_path) in err
 
 
 # ---------------------------------------------------------------- output paths
