@@ -118,7 +118,6 @@ def cmd_budget(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------- ir
 def cmd_ir(args: argparse.Namespace) -> int:
     from . import budget
-    from .compile import format_ir
     from .diagnostics import SmcheckError, format_diagnostic
     from .frontend import load_shader
 
@@ -134,15 +133,31 @@ def cmd_ir(args: argparse.Namespace) -> int:
         text = result.sources.get(str(path), "")
         profile, _ = budget.select_profile(path, text, args.profile)
         try:
-            listing = format_ir(result, profile)
+            listing = _listing(result, profile, args.emit)
         except SmcheckError as exc:
             for diag in exc.diagnostics:
                 print(format_diagnostic(diag, result.sources), file=sys.stderr)
             status = EXIT_FAIL
             continue
-        print(f"// {path} ({profile})")
+        print(f"// {path} ({profile}, {args.emit})")
         print(listing)
     return status
+
+
+def _listing(frontend_result, profile: str, emit: str) -> str:
+    """The compiled program as IR text, D3D9 assembly or GLSL 330 (all from the same IR)."""
+    from .compile import compile_program, format_ir
+
+    if emit == "ir":
+        return format_ir(frontend_result, profile)
+    program = compile_program(frontend_result, profile)
+    if emit == "asm":
+        from .emit_asm import emit_asm
+
+        return emit_asm(program, profile)
+    from .emit_glsl import emit_glsl
+
+    return emit_glsl(program)
 
 
 # ---------------------------------------------------------------- run / render / compare / demo
@@ -557,6 +572,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("files", nargs="+", metavar="FILE", help="shader files or folders")
     p.add_argument("--profile", choices=PROFILE_CHOICES, help="profile (default: comment, folder, ps_3_0)")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
+    p.add_argument("--emit", choices=("ir", "asm", "glsl"), default="ir",
+                   help="print the IR (default), D3D9 assembly, or GLSL 330 of the same program")
     p.set_defaults(func=cmd_ir)
 
     p = sub.add_parser("run", help="run a scene's shader in the CPU interpreter with D3D9 semantics")

@@ -134,3 +134,20 @@ def test_parse_and_budget_still_avoid_numpy():
             "print('numpy' in sys.modules, 'moderngl' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True).stdout
     assert out.strip().endswith("False False")
+
+
+@pytest.mark.parametrize("emit, marker", [("ir", "= texld"), ("asm", "texld r"), ("glsl", "#version 330")])
+def test_ir_prints_the_compiled_program_in_each_form(capsys, emit, marker):
+    from smcheck.cli import main
+
+    assert main(["ir", "shaders/ps20/normal_map.frag", "--emit", emit]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"// shaders/ps20/normal_map.frag (ps_2_0, {emit})") and marker in out
+
+
+def test_ir_reports_a_loop_ps_2_0_cannot_unroll(capsys):
+    from smcheck.cli import main
+
+    assert main(["ir", "shaders/ps30/pom.frag", "--profile", "ps_2_0"]) == 1
+    err = capsys.readouterr().err
+    assert "shaders/ps30/pom.frag:46:5: error: unable to unroll loop" in err
