@@ -132,14 +132,15 @@ class Settings:
 # ---------------------------------------------------------------- scenes
 def shipped_scene(name: str, resolution: int):
     from .runscene import with_resolution
-    from .scene import load_scene
+    from .scene import load_scene, shipped_shader_dir
 
-    path = Path(__file__).resolve().parent / "shaders" / "scenes" / name
-    return with_resolution(load_scene(path), resolution)
+    return with_resolution(load_scene(shipped_shader_dir() / "scenes" / name), resolution)
 
 
 def shader_path(name: str) -> Path:
-    return Path(__file__).resolve().parent / "shaders" / name
+    from .scene import shipped_shader_dir
+
+    return shipped_shader_dir() / name
 
 
 def technique_scene(base, shader: Path, profile: str, defines: dict, uniforms: dict):
@@ -307,13 +308,8 @@ def gpu_renderer() -> str | None:
 def run_bench(settings: Settings, progress: Callable[[str], None] | None = None) -> dict:
     """Every surface's reference and every technique's sweep; the report as a JSON-able dict."""
     renderer = gpu_renderer() if settings.gpu else None
-    plan = []
-    for name in settings.surfaces:
-        surface = SURFACES[name]
-        techniques = [t for t in surface.techniques if settings.techniques is None or t in settings.techniques]
-        plan.append((surface, [c for t in techniques for c in technique_configs(t, settings.quick)]))
     report = {"machine": machine_info(renderer), "settings": _settings_json(settings), "references": {}, "rows": []}
-    for surface, configs in plan:
+    for surface, configs in bench_plan(settings):
         base = shipped_scene(surface.scene, settings.resolution)
         if progress:
             progress(f"{surface.name}: reference ({settings.reference_steps} steps, fp64)")
@@ -347,14 +343,19 @@ def _reference_json(surface: Surface, references: dict) -> dict:
     return out
 
 
+def bench_plan(settings: Settings) -> list[tuple[Surface, list[Config]]]:
+    """Each chosen surface with the configurations of its chosen techniques, in run order."""
+    plan = []
+    for name in settings.surfaces:
+        surface = SURFACES[name]
+        techniques = [t for t in surface.techniques if settings.techniques is None or t in settings.techniques]
+        plan.append((surface, [c for t in techniques for c in technique_configs(t, settings.quick)]))
+    return plan
+
+
 def plan_size(settings: Settings) -> int:
     """Steps the progress bar counts: one reference per surface plus one per configuration."""
-    total = 0
-    for name in settings.surfaces:
-        techniques = [t for t in SURFACES[name].techniques if settings.techniques is None or t in settings.techniques]
-        configs = [c for t in techniques for c in technique_configs(t, settings.quick)]
-        total += 1 + len(configs)
-    return total
+    return sum(1 + len(configs) for _, configs in bench_plan(settings))
 
 
 def machine_info(renderer: str | None) -> dict:
@@ -500,17 +501,10 @@ def _md_table(headings: list[str], rows: list[list[str]]) -> str:
 
 
 def to_json(report: dict) -> str:
-    """JSON text; infinities (identical images) become null."""
-    def clean(value):
-        if isinstance(value, float) and (math.isinf(value) or math.isnan(value)):
-            return None
-        if isinstance(value, dict):
-            return {k: clean(v) for k, v in value.items()}
-        if isinstance(value, list):
-            return [clean(v) for v in value]
-        return value
+    """JSON text; infinities (identical images) and NaN become null."""
+    from .cli import finite_or_null
 
-    return json.dumps(clean(report), indent=2)
+    return json.dumps(finite_or_null(report), indent=2)
 
 
 # ---------------------------------------------------------------- plots

@@ -98,6 +98,14 @@ def select_profile(path: str | Path, text: str, explicit: str | None = None) -> 
     return DEFAULT_PROFILE, "default"
 
 
+def select_scene_profile(scene, text: str, explicit: str | None = None) -> tuple[str, str]:
+    """``(profile, reason)`` for a scene's shader: ``explicit``, else the scene's ``profile`` key
+    (reason ``'scene'``), else :func:`select_profile`'s rules for the shader file."""
+    if explicit is None and scene.profile is not None:
+        return scene.profile, "scene"
+    return select_profile(scene.shader_path, text, explicit)
+
+
 def check_file(
     path: str | Path, profile: str | None = None, defines: Mapping[str, str] | None = None
 ) -> BudgetResult:
@@ -109,7 +117,7 @@ def check_file(
     name, reason = select_profile(path, text, profile)
     result = BudgetResult(str(path), name, reason, sources=dict(frontend.sources))
     if name not in PROFILE_NAMES:  # from the comment: point at it
-        result.diagnostics.append(_comment_error(frontend.filename, text, name))
+        result.diagnostics.append(unknown_profile_in_comment(frontend.filename, text, name))
         return result
     result.diagnostics.extend(frontend.sink.items)
     if not frontend.ok:
@@ -123,25 +131,16 @@ def _compile_and_count(frontend, result: BudgetResult, constants: dict | None = 
     Returns ``(result, program)``; the program is None when lowering failed (the errors are
     then in ``result.diagnostics``).
     """
-    program = None
-    try:
-        from .compile import compile_program
+    from .compile import compile_program
 
-        if constants is None:
-            program = compile_program(frontend, result.profile)
-        else:
-            program = compile_program(frontend, result.profile, constants=constants)
-    except ModuleNotFoundError as exc:
-        if exc.name != f"{__package__}.compile":
-            raise
-        result.diagnostics.append(Diagnostic("error", None, "the IR lowering stage (smcheck.compile) is not installed", code="E-internal"))
-        return result, None
+    try:
+        program = compile_program(frontend, result.profile, constants=constants)
     except SmcheckError as exc:
         result.diagnostics.extend(d for d in exc.diagnostics if d not in result.diagnostics)
         return result, None
     finally:
         result.diagnostics.extend(d for d in frontend.sink.items if d not in result.diagnostics)
-    if program is None or any(d.severity == "error" for d in result.diagnostics):
+    if any(d.severity == "error" for d in result.diagnostics):
         return result, None
     return check_program(program, result.profile, result), program
 
@@ -162,7 +161,8 @@ def check_program(program, profile: str, result: BudgetResult | None = None) -> 
     return result
 
 
-def _comment_error(filename: str, text: str, name: str) -> Diagnostic:
+def unknown_profile_in_comment(filename: str, text: str, name: str) -> Diagnostic:
+    """The error for a ``// smcheck: profile=NAME`` comment naming no profile, at ``NAME``."""
     match = PROFILE_COMMENT.search(text)
     line = text.count("\n", 0, match.start(1)) + 1
     column = match.start(1) - (text.rfind("\n", 0, match.start(1)) + 1) + 1
@@ -342,14 +342,13 @@ def check_scene(
     Both are compiled with the scene's ``[defines]`` and ``defines`` on top (macros are
     compile-time, so the generic build takes them too).  The specialised build also turns every
     uniform the scene gives a value into a constant.  Profile: ``profile``, else the scene's
-    ``profile`` key (both count as explicit), else :func:`select_profile`'s rules.  A scene that
+    ``profile`` key, else :func:`select_profile`'s rules (:func:`select_scene_profile`).  A scene that
     does not load gives two uncounted results carrying its located diagnostics; a scene that
     does not match its shader's interface leaves the generic result counted and the specialised
     one uncounted.
     """
-    from .frontend import load_shader
+    from .frontend import load_shader, shader_interface
     from .scene import load_scene, validate_against_shader
-    from .frontend import shader_interface
     from .specialise import removed_by_specialisation, scene_constants, scene_defines
 
     try:
@@ -358,9 +357,7 @@ def check_scene(
         return _unloadable_scene(scene_path, profile, exc.diagnostics)
     frontend = load_shader(scene.shader_path, scene_defines(scene, defines))
     text = frontend.sources.get(frontend.filename, "")
-    name, reason = select_profile(scene.shader_path, text, profile if profile is not None else scene.profile)
-    if profile is None and scene.profile is not None:
-        reason = "scene"
+    name, reason = select_scene_profile(scene, text, profile)
     sources = {**frontend.sources, str(scene.path): _read_text(scene.path)}
     shown = _display_path(scene.shader_path)
     generic, special = (BudgetResult(shown, name, reason, sources=dict(sources), scene=str(scene.path)) for _ in range(2))

@@ -65,18 +65,12 @@ def expand_paths(paths: Sequence[str]) -> list[Path]:
 
 # ---------------------------------------------------------------- parse
 def cmd_parse(args: argparse.Namespace) -> int:
-    from .frontend import load_shader
     from .glsl_ast import dump
 
-    files = expand_paths(args.files or [str(shipped_shader_dir())])
-    if not files:
-        raise UsageError("no shader files found")
     defines = parse_defines(args.define)
     status = EXIT_OK
-    for path in files:
-        result = load_shader(path, defines)
-        if result.sink.items:
-            print(result.sink.format(result.sources), file=sys.stderr)
+    for path in expand_paths(args.files or [str(shipped_shader_dir())]):
+        result = load_and_report(path, defines)
         if not result.ok:
             status = EXIT_FAIL
             continue
@@ -86,6 +80,16 @@ def cmd_parse(args: argparse.Namespace) -> int:
         elif not args.quiet:
             print(f"{path}: ok (GLSL {result.unit.version}{' es' if result.unit.es else ''})")
     return status
+
+
+def load_and_report(path: Path, defines: dict[str, str]):
+    """The front end on one shader file, its diagnostics printed to stderr."""
+    from .frontend import load_shader
+
+    result = load_shader(path, defines)
+    if result.sink.items:
+        print(result.sink.format(result.sources), file=sys.stderr)
+    return result
 
 
 # ---------------------------------------------------------------- budget
@@ -103,8 +107,6 @@ def cmd_budget(args: argparse.Namespace) -> int:
         (sys.stderr if code == EXIT_USAGE else sys.stdout).write(text)
         return code
     files = expand_paths(args.paths or [str(shipped_shader_dir())])
-    if not files:
-        raise UsageError("no shader files found")
     defines = parse_defines(args.define)
     results = [budget.check_file(path, args.profile, defines) for path in files]
     for result in results:
@@ -119,14 +121,11 @@ def cmd_budget(args: argparse.Namespace) -> int:
 def cmd_ir(args: argparse.Namespace) -> int:
     from . import budget
     from .diagnostics import SmcheckError, format_diagnostic
-    from .frontend import load_shader
 
     defines = parse_defines(args.define)
     status = EXIT_OK
     for path in expand_paths(args.files):
-        result = load_shader(path, defines)
-        if result.sink.items:
-            print(result.sink.format(result.sources), file=sys.stderr)
+        result = load_and_report(path, defines)
         if not result.ok:
             status = EXIT_FAIL
             continue
@@ -297,13 +296,14 @@ def heatmap_image(*counts):
     """Counts per pixel side by side, each scaled to its own maximum: black, red, yellow, white."""
     import numpy as np
 
+    from .compare import to_unorm8
+
     panels = []
     for count in counts:
         covered = ~np.isnan(count)
         top = float(np.nanmax(count)) if covered.any() else 0.0
         t = np.where(covered, np.nan_to_num(count) / (top or 1.0), 0.0)
-        rgb = np.stack([np.clip(3 * t, 0, 1), np.clip(3 * t - 1, 0, 1), np.clip(3 * t - 2, 0, 1)], axis=-1)
-        panels.append((rgb * 255 + 0.5).astype(np.uint8))
+        panels.append(to_unorm8(np.stack([3 * t, 3 * t - 1, 3 * t - 2], axis=-1)))
     return np.concatenate(panels, axis=1)
 
 
@@ -443,7 +443,6 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 def cmd_render(args: argparse.Namespace) -> int:
-
     outputs = planned_outputs(args, ("output", "npy"))
     scene = load_scene_or_fail(args.scene)
     result = render(scene, parse_defines(args.define), time_frames=20 if args.time else 0)
@@ -468,14 +467,14 @@ def cmd_compare(args: argparse.Namespace) -> int:
     b = image_from_spec(args.b, parse_defines(args.define))
     if a.shape[:2] != b.shape[:2]:
         raise CliError(f"image sizes differ: {args.a} is {a.shape[1]}x{a.shape[0]}, "
-                              f"{args.b} is {b.shape[1]}x{b.shape[0]}")
+                       f"{args.b} is {b.shape[1]}x{b.shape[0]}")
     result = compare_images(a, b)
     if outputs.get("diff"):
         write_png(outputs["diff"], difference_image(a, b))
     if args.format == "json":
         data = result.to_json()
         data = {k: data[k] for k in ("pixels", "max_abs", "rmse", "psnr_db", "frac_over_1_255", "coverage_mismatch", "worst")}
-        print(json.dumps(_finite_or_null(data), indent=2, allow_nan=False))
+        print(json.dumps(finite_or_null(data), indent=2, allow_nan=False))
     else:
         print(comparison_text(args.a, args.b, result))
     if args.tolerance is not None and result.max_abs > args.tolerance:
@@ -484,14 +483,15 @@ def cmd_compare(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _finite_or_null(value):
-    """JSON has no inf/NaN (a rendered image may hold inf): such numbers become null."""
+def finite_or_null(value):
+    """JSON has no inf/NaN (a rendered image may hold inf): such numbers, in nested dicts and
+    lists, become null."""
     import math
 
     if isinstance(value, dict):
-        return {k: _finite_or_null(v) for k, v in value.items()}
+        return {k: finite_or_null(v) for k, v in value.items()}
     if isinstance(value, list):
-        return [_finite_or_null(v) for v in value]
+        return [finite_or_null(v) for v in value]
     return None if isinstance(value, float) and not math.isfinite(value) else value
 
 

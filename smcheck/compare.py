@@ -104,7 +104,16 @@ def difference_image(a: np.ndarray, b: np.ndarray, *, gain: float = 16.0) -> np.
     if ch == 1:
         rgb[...] = diff
     rgb[covered_a ^ covered_b] = (1.0, 0.0, 1.0)
-    return (np.clip(rgb, 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
+    return to_unorm8(rgb)
+
+
+def to_unorm8(values: np.ndarray) -> np.ndarray:
+    """Floats in [0, 1] as bytes, rounded to nearest; out of range clamps, NaN becomes 0.
+
+        >>> to_unorm8(np.array([-1.0, 0.5, 1.0, np.nan])).tolist()
+        [0, 128, 255, 0]
+    """
+    return (np.clip(np.nan_to_num(values), 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
 
 
 def save_png(path: str | Path, image: np.ndarray) -> None:
@@ -116,8 +125,7 @@ def save_png(path: str | Path, image: np.ndarray) -> None:
         covered = ~np.isnan(img).any(axis=-1)
         rgba = np.zeros(img.shape[:2] + (4,), np.uint8)
         ch = min(img.shape[-1], 3)
-        vals = np.clip(np.nan_to_num(img[..., :ch]), 0.0, 1.0) * 255.0 + 0.5
-        rgba[..., :ch] = vals.astype(np.uint8)
+        rgba[..., :ch] = to_unorm8(img[..., :ch])
         if ch == 1:
             rgba[..., 1] = rgba[..., 2] = rgba[..., 0]
         rgba[..., 3] = np.where(covered, 255, 0)

@@ -33,8 +33,7 @@ BACKGROUND = (24, 24, 28)
 
 def panel_scene(base: Scene, shader: Path, size: int) -> Scene:
     """``base`` with another shader, keeping only the uniforms and varyings that shader declares."""
-    from .frontend import load_shader
-    from .frontend import shader_interface
+    from .frontend import load_shader, shader_interface
 
     frontend = load_shader(shader)
     uniforms, varyings, _ = shader_interface(frontend.unit) if frontend.ok else ({}, {}, {})
@@ -63,18 +62,20 @@ def figure1(size: int = 256) -> np.ndarray:
     panels = []
     for shader, title, profile in PANELS:
         result = run_scene(panel_scene(base, shaders / shader, size), profile=profile)
-        panels.append(_labelled(result.color, f"{title}", f"{profile}, {result.precision}"))
+        panels.append(_labelled(result.color, title, f"{profile}, {result.precision}"))
     return np.concatenate(panels, axis=1)
 
 
 def _labelled(color: np.ndarray, title: str, subtitle: str) -> np.ndarray:
     from PIL import Image, ImageDraw
 
+    from .compare import to_unorm8
+
     h, w = color.shape[:2]
     covered = ~np.isnan(color).any(axis=-1)
-    rgb = np.where(covered[..., None], np.clip(np.nan_to_num(color[..., :3]), 0, 1) * 255 + 0.5, BACKGROUND)
+    rgb = np.where(covered[..., None], to_unorm8(color[..., :3]), np.array(BACKGROUND, np.uint8))
     canvas = Image.new("RGB", (w, h + LABEL_HEIGHT), BACKGROUND)
-    canvas.paste(Image.fromarray(rgb.astype(np.uint8)), (0, LABEL_HEIGHT))
+    canvas.paste(Image.fromarray(rgb), (0, LABEL_HEIGHT))
     draw = ImageDraw.Draw(canvas)
     draw.text((4, 2), title, fill=(235, 235, 235))
     draw.text((4, 14), subtitle, fill=(160, 160, 170))

@@ -30,8 +30,10 @@ from . import ir
 from .cost import count, hardware_counter_items
 from .diagnostics import SmcheckError, Span
 from .ir import Const, Inst, Src, Value
+from .ops import OPS, TEXTURE_OPS
 from .profiles import get_profile
 from .regalloc import LiveRange, live_ranges
+from .specialise import sampled_names
 
 XYZW = "xyzw"
 # ps_2_0 / ps_2_b source swizzles (M-swz): four fixed patterns and the four replicates
@@ -43,10 +45,9 @@ SINCOS_CONSTS = ((-1.5500992e-06, -2.1701389e-05, 0.0026041667, 0.00026041668),
                  (-0.020833334, -0.125, 1.0, 0.5))  # D3DSINCOSCONST1 / 2 (SM2 sincos only)
 
 COMPONENTWISE = frozenset({"mov", "add", "mul", "mad", "min", "max", "cmp", "lrp", "frc", "abs", "dsx", "dsy"})
-SCALAR = frozenset({"rcp", "rsq", "exp", "log", "pow"})
+SCALAR = frozenset(name for name, op in OPS.items() if op.per_component)  # rcp rsq exp log pow
 DOTS = {"dp3": 3, "dp4": 4, "dp2add": 2}
-TEXTURE = frozenset({"texld", "texldb", "texldp", "texldl", "texldd"})
-FIXED_LAYOUT = TEXTURE | {"nrm", "crs", "sincos"}  # results that sit at their own components
+FIXED_LAYOUT = TEXTURE_OPS | {"nrm", "crs", "sincos"}  # results that sit at their own components
 COMPARES = {"slt": "lt", "sge": "ge", "seq": "eq", "sne": "ne"}
 NOT_TEMPS = frozenset({"input", "uniform"})
 # producers that cannot write a local's or an output's register in place: plumbing, and expansions
@@ -222,7 +223,7 @@ class _Layout:
                     continue
                 if producer.op in FIXED_LAYOUT and any(c != m for c, m in mapping.items()):
                     continue
-                if self.full and producer.op in TEXTURE:
+                if self.full and producer.op in TEXTURE_OPS:
                     continue
                 if self._store_is_safe(value, local, inst, ranges[value]):
                     self.coalesced[value] = (local, mapping)
@@ -267,7 +268,7 @@ class _Layout:
             producer = self.facts.producer[owner]
             read = _read_comps(owner, self.facts)
             fixed = producer.op in FIXED_LAYOUT
-            clobber = set(range(4)) if (self.full and producer.op in TEXTURE) else set()
+            clobber = set(range(4)) if (self.full and producer.op in TEXTURE_OPS) else set()
             if producer.op == "sincos" and self.profile != "ps_3_0":
                 clobber = {0, 1, 2}  # the SM2 macro overwrites .z and the unwritten of .x/.y
             if producer.op == "nrm":
@@ -473,7 +474,7 @@ class _Emitter:
         return regs
 
     def _sampler_registers(self) -> dict[str, int]:
-        read = {i.attrs.get("sampler") for i in ir.instructions(self.program.body) if i.op in TEXTURE}
+        read = sampled_names(self.program)
         return {name: n for n, name in enumerate(s for s in self.program.samplers if s in read)}
 
     # -- driver
@@ -744,7 +745,7 @@ class _Emitter:
             self.fixed3(inst, reg, dst)
         elif op == "sincos":
             self.sincos(inst, reg, dst)
-        elif op in TEXTURE:
+        elif op in TEXTURE_OPS:
             self.texture(inst, reg, dst)
         elif op == "vec":
             self.vec(inst, reg, dst)

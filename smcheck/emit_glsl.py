@@ -30,11 +30,11 @@ bools are floats, as in D3D9's constant registers).
 from __future__ import annotations
 
 import re
-import struct
 from dataclasses import dataclass
 
 from . import ir
 from .diagnostics import SmcheckError
+from .foldxp import round_float32
 from .ir import Const, Inst, Src, Value
 from .ops import FLT_MAX, OPS, TEXTURE_OPS
 
@@ -156,24 +156,17 @@ def float_literal(value: float) -> str:
         >>> float_literal(0.1), float_literal(-2.0), float_literal(1e-5), float_literal(float("inf"))
         ('0.1', '(-2.0)', '1e-05', 'uintBitsToFloat(0x7f800000u)')
     """
-    f = _float32(value)
+    f = round_float32(value)
     key = "nan" if f != f else "-0.0" if f == 0 and str(f).startswith("-") else repr(f)
     if key in SPECIAL_BITS:
         return f"uintBitsToFloat({SPECIAL_BITS[key]:#010x}u)"
     for digits in range(1, 10):
         text = f"{f:.{digits}g}"
-        if _float32(float(text)) == f:
+        if round_float32(float(text)) == f:
             break
     if not any(c in text for c in ".e"):
         text += ".0"
     return f"({text})" if text.startswith("-") else text
-
-
-def _float32(value: float) -> float:
-    try:
-        return struct.unpack("f", struct.pack("f", value))[0]
-    except OverflowError:  # beyond FLT_MAX after rounding: float32 has only the infinity
-        return float("inf") if value > 0 else float("-inf")
 
 
 # ================================================================ the emitter
@@ -462,7 +455,7 @@ def _continues(block: ir.Block) -> bool:
 
 def _modified(value: float, src: Src) -> float:
     """A constant component through the source modifiers, in float32 like the interpreter."""
-    value = _float32(value)
+    value = round_float32(value)
     if src.abs:
         value = abs(value)
     return -value if src.neg else value

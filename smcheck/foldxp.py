@@ -16,10 +16,23 @@ from __future__ import annotations
 
 import builtins
 import math
+import struct
 from typing import Callable, Iterable, Sequence
 
 inf = math.inf
 nan = math.nan
+
+
+def round_float32(value: float) -> float:
+    """``value`` rounded to the nearest float32, as a Python float (beyond FLT_MAX: +-inf).
+
+        >>> round_float32(0.1), round_float32(-1e39)
+        (0.10000000149011612, -inf)
+    """
+    try:
+        return struct.unpack("f", struct.pack("f", value))[0]
+    except OverflowError:
+        return math.copysign(math.inf, value)
 
 
 class Array:

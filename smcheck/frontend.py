@@ -99,8 +99,6 @@ def read_text_file(path: str | Path, what: str) -> str:
 
 def shader_interface(unit) -> tuple[dict[str, str], dict[str, str], dict[str, str]]:
     """(uniforms, varyings, samplers) of a typed TranslationUnit, name -> GLSL type string."""
-    from . import glsl_ast as A
-
     uniforms: dict[str, str] = {}
     varyings: dict[str, str] = {}
     samplers: dict[str, str] = {}

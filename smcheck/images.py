@@ -36,7 +36,7 @@ def probe_image(path: str | Path) -> tuple[int, int]:
         raise ImageError(f"image is too large (textures are at most {MAX_SIDE}×{MAX_SIDE})") from None
     except (UnidentifiedImageError, OSError, ValueError, SyntaxError) as exc:
         raise ImageError(f"not a valid image: {exc}") from None
-    if not (_is_power_of_two(width) and _is_power_of_two(height)):
+    if not (is_power_of_two(width) and is_power_of_two(height)):
         raise ImageError(f"image is {width}×{height}; width and height must be powers of two")
     if max(width, height) > MAX_SIDE:
         raise ImageError(f"image is {width}×{height}; textures are at most {MAX_SIDE}×{MAX_SIDE}")
@@ -56,5 +56,6 @@ def read_rgba8(path: str | Path):
         raise ImageError(f"not a valid image: {exc}") from None
 
 
-def _is_power_of_two(n: int) -> bool:
+def is_power_of_two(n: int) -> bool:
+    """True for 1, 2, 4, ...: the texture sides the texture unit accepts."""
     return n > 0 and n & (n - 1) == 0

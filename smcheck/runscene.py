@@ -5,8 +5,8 @@
 1. the front end on the scene's shader (scene ``[defines]``, then the caller's defines on top);
 2. ``scene.validate_against_shader`` with the shader's declared uniforms, varyings and samplers
    (errors stop the run as located diagnostics; warnings are kept in :attr:`SceneRun.warnings`);
-3. the profile: the caller's, else the scene's ``profile``, else ``budget.select_profile``'s rules
-   (comment, folder, ps_3_0);
+3. the profile: ``budget.select_scene_profile`` (the caller's, else the scene's ``profile``, else
+   the comment, folder, ps_3_0 rules);
 4. ``compile.compile_program`` for that profile.  By default without specialisation, i.e. the
    very program ``smcheck budget`` counts (in ps_2_0 mode the unrolled, if-converted fallback);
    with ``specialise=True`` the scene's uniforms become constants first
@@ -43,6 +43,7 @@ from . import ir
 from .diagnostics import Diagnostic, DiagnosticSink, SmcheckError
 from .frontend import shader_interface
 from .scene import Scene
+from .specialise import sampled_names  # noqa: F401  (part of this module's interface: bench, stress)
 
 PRECISIONS = ("fp32", "fp24", "fp16", "fp64")
 # How the reference driver (Mesa llvmpipe) differentiates, measured in docs/equivalence.md:
@@ -113,27 +114,13 @@ class SceneSkip:
     early_exit: bool = True
 
     def interpreter_skip(self):
-        """The matching ``interp.Skip`` (only the fields this interpreter version has)."""
-        from dataclasses import fields
-
+        """The matching ``interp.Skip``."""
         from . import interp
 
-        known = {f.name for f in fields(interp.Skip)}
-        return interp.Skip(**{k: getattr(self, k) for k in ("uncovered", "compact", "early_exit") if k in known})
+        return interp.Skip(uncovered=self.uncovered, compact=self.compact, early_exit=self.early_exit)
 
 
 # ---------------------------------------------------------------- the shader's interface
-def choose_profile(scene: Scene, shader_text: str, explicit: str | None) -> tuple[str, str]:
-    """``(profile, reason)``: the explicit one, the scene's, else budget's rules."""
-    from .budget import select_profile
-
-    if explicit is not None:
-        return select_profile(scene.shader_path, shader_text, explicit)
-    if scene.profile is not None:
-        return scene.profile, "scene"
-    return select_profile(scene.shader_path, shader_text)
-
-
 def compile_scene_shader(scene: Scene, *, profile: str | None = None, shader_override: str | Path | None = None,
                          defines: Mapping[str, str] | None = None, specialise: bool = False):
     """Front end, scene checks and compilation: ``(scene, program, profile, reason, warnings, sources)``.
@@ -142,6 +129,7 @@ def compile_scene_shader(scene: Scene, *, profile: str | None = None, shader_ove
     ``specialise`` compiles with the scene's uniform values as constants (docs/specialisation.md).
     Raises :class:`SmcheckError` with every located error.
     """
+    from .budget import select_scene_profile, unknown_profile_in_comment
     from .compile import compile_program
     from .frontend import load_shader
     from .profiles import PROFILE_NAMES
@@ -158,9 +146,9 @@ def compile_scene_shader(scene: Scene, *, profile: str | None = None, shader_ove
     if sink.has_errors:
         raise SmcheckError(sink.items)
     text = frontend.sources.get(frontend.filename, "")
-    name, reason = choose_profile(scene, text, profile)
+    name, reason = select_scene_profile(scene, text, profile)
     if name not in PROFILE_NAMES:
-        raise SmcheckError.at(None, f"{scene.shader_path}: unknown profile '{name}' (known: {', '.join(PROFILE_NAMES)})", "E-profile")
+        raise SmcheckError([unknown_profile_in_comment(frontend.filename, text, name)])
     constants = None
     if specialise:
         from .specialise import scene_constants
@@ -171,13 +159,6 @@ def compile_scene_shader(scene: Scene, *, profile: str | None = None, shader_ove
 
 
 # ---------------------------------------------------------------- inputs for the interpreter
-def sampled_names(program: ir.Program) -> set[str]:
-    """Samplers the compiled program still reads (dead fetches were removed by the passes)."""
-    from .ops import TEXTURE_OPS
-
-    return {inst.attrs["sampler"] for inst in ir.instructions(program.body) if inst.op in TEXTURE_OPS}
-
-
 def scene_textures(scene: Scene, names: set[str], levels: Mapping[str, int | None] | None = None,
                    lazy: bool = False) -> dict[str, object]:
     """A texture per sampler name, from the same mip chains the GPU uploads.

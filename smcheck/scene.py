@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any, Callable, Mapping
 
 from .diagnostics import Diagnostic, DiagnosticSink, SmcheckError, Span
-from .images import MAX_SIDE
+from .images import MAX_SIDE, is_power_of_two
 
 try:  # Python >= 3.11
     import tomllib
@@ -247,7 +247,7 @@ def _choice(options: tuple[str, ...]) -> Callable[[Any], str]:
 
 def _texture_size(v: Any) -> int:
     n = _integer(v)
-    if not (0 < n <= MAX_TEXTURE_SIZE and n & (n - 1) == 0):
+    if not (is_power_of_two(n) and n <= MAX_TEXTURE_SIZE):
         raise _Bad(f"expected a power of two in 1..{MAX_TEXTURE_SIZE}, got {n}")
     return n
 
@@ -386,9 +386,8 @@ def _table(key: tuple[str, ...]) -> str:
 
 
 def shipped_shader_dir() -> Path:
-    import smcheck
-
-    return Path(smcheck.__file__).resolve().parent / "shaders"
+    """The shaders and scenes installed with the package (``smcheck/shaders``)."""
+    return Path(__file__).resolve().parent / "shaders"
 
 
 def resolve_shader(name: str, scene_dir: Path) -> Path | None:

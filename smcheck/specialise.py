@@ -29,9 +29,7 @@ from collections import Counter
 from typing import Any, Mapping
 
 from . import ir
-
-#: texture-reading IR ops (ops.TEXTURE_OPS without importing the op table's evaluators)
-TEXTURE_OPS = ("texld", "texldb", "texldp", "texldl", "texldd", "texkill")
+from .ops import TEXTURE_OPS
 
 
 # ---------------------------------------------------------------- scene -> compile inputs
@@ -78,7 +76,7 @@ def removed_by_specialisation(
     main_file = generic.file
     text = _LineText(sources or {})
     removed = [f"sampler '{name}' is no longer read"
-               for name in sorted(_samplers_read(generic) - _samplers_read(specialised))]
+               for name in sorted(sampled_names(generic) - sampled_names(specialised))]
     reads = _lost(_texture_reads(generic), _texture_reads(specialised), where_of=lambda key: key[1])
     for (sampler, where), lost in reads:
         noun = "texture read" if lost == 1 else "texture reads"
@@ -96,14 +94,14 @@ def removed_by_specialisation(
     return removed
 
 
-def _samplers_read(program: ir.Program) -> set[str]:
-    return {inst.attrs["sampler"] for inst in ir.instructions(program.body)
-            if inst.op in TEXTURE_OPS and "sampler" in inst.attrs}
+def sampled_names(program: ir.Program) -> set[str]:
+    """Samplers the program still reads (the passes removed dead fetches)."""
+    return {inst.attrs["sampler"] for inst in ir.instructions(program.body) if inst.op in TEXTURE_OPS}
 
 
 def _texture_reads(program: ir.Program) -> Counter:
     return Counter((inst.attrs["sampler"], _key(inst.span)) for inst in ir.instructions(program.body)
-                   if inst.op in TEXTURE_OPS and "sampler" in inst.attrs)
+                   if inst.op in TEXTURE_OPS)
 
 
 def _flow(program: ir.Program, flow_type: type) -> Counter:

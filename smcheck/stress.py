@@ -63,8 +63,6 @@ DEFAULT_QUADS = 16  # 2x2 quads per probe (64 lanes)
 ONE_STEP = 1 / 255  # one step of an 8-bit display
 FP16_MAX = 65504.0
 
-SCENE_DIR = Path(__file__).resolve().parent / "shaders" / "scenes"
-
 
 # ================================================================ what is probed
 @dataclass(frozen=True)
@@ -209,7 +207,9 @@ def technique_of(name: str) -> str:
 
 
 def shipped_scenes() -> list[Path]:
-    return sorted(SCENE_DIR.glob("*.toml"))
+    from .scene import shipped_shader_dir
+
+    return sorted((shipped_shader_dir() / "scenes").glob("*.toml"))
 
 
 def load_targets(shaders: Sequence[str] | None = None, plain_parallax: bool = True) -> list[Target]:
@@ -317,7 +317,7 @@ class Outputs:
 def run_probes(target: Target, probes: Sequence[Probe], mode: str, quads: int) -> list[Outputs]:
     """Run ``probes`` (one uniform set) as one batch of lanes; outputs per probe."""
     from . import interp
-    from .runscene import uniform_registers
+    from .runscene import DERIVATIVES, uniform_registers
 
     lanes = [probe_lanes(p, quads, target.scene.light) for p in probes]
     attrs = {k: np.concatenate([lv[k] for lv in lanes], axis=1) for k in lanes[0]}
@@ -327,7 +327,7 @@ def run_probes(target: Target, probes: Sequence[Probe], mode: str, quads: int) -
     textures = {k: RecordingTexture(t, n) for k, t in target.textures.items()}
     with np.errstate(all="ignore"):  # inf and nan are what is being measured
         result = interp.run(target.program, inputs, uniform_registers(target.program, values), textures,
-                            precision=mode, derivatives="fine", tile_lanes=max(n, 4))
+                            precision=mode, derivatives=DERIVATIVES, tile_lanes=max(n, 4))
     columns = [result.colors["color0"].astype(np.float64)]
     if result.depth is not None:
         columns.append(result.depth[None].astype(np.float64))

@@ -22,7 +22,6 @@ and every call; its ``decl`` is filled in once, right after the definition has b
 from __future__ import annotations
 
 import math
-import struct
 from dataclasses import dataclass, field, replace
 from typing import Any, Callable
 
@@ -36,6 +35,7 @@ from .builtins import (
     unavailable_reason,
 )
 from .diagnostics import Diagnostic, DiagnosticSink, SmcheckError, Span
+from .foldxp import round_float32
 from .glsl_ast import FunctionRef, Symbol
 from .types import BOOL, FLOAT, INT, VOID, StructType, Type, type_named
 
@@ -102,14 +102,6 @@ def _precision_key(t: Type) -> str | None:
 
 def _signature(name: str, types) -> str:
     return f"{name}({', '.join(map(str, types))})"
-
-
-def _f32(x: float) -> float:
-    """Round to float32: constant folding must give what the GPU computes."""
-    try:
-        return struct.unpack("f", struct.pack("f", x))[0]
-    except OverflowError:
-        return math.copysign(math.inf, x)
 
 
 @dataclass
@@ -1321,7 +1313,7 @@ def fold(e: A.Expr | None) -> Any:
 def _pack(values: list, ty: Type) -> Any:
     if ty.is_array or ty.kind == "struct":
         return tuple(values)
-    cast = {"float": lambda v: _f32(float(v)), "int": int, "bool": bool}[ty.kind]
+    cast = {"float": lambda v: round_float32(float(v)), "int": int, "bool": bool}[ty.kind]
     values = [cast(v) for v in values]
     return values[0] if ty.is_scalar else tuple(values)
 
@@ -1341,7 +1333,7 @@ def _fold(e: A.Expr) -> Any:
     if isinstance(e, (A.IntLit, A.BoolLit)):
         return e.value
     if isinstance(e, A.FloatLit):
-        return _f32(e.value)
+        return round_float32(e.value)
     if isinstance(e, A.Name):
         return e.ref.const_value
     if isinstance(e, A.Unary):
@@ -1480,9 +1472,9 @@ def _fold_builtin(name: str, args: list, arg_types: list[Type], ty: Type) -> Any
     if name in _FOLD_COMPONENTWISE:
         return _fold_builtin_map(_FOLD_COMPONENTWISE[name], args, ty)
     if name == "dot":
-        return _f32(sum(a * b for a, b in zip(_flat(args[0]), _flat(args[1]))))
+        return round_float32(sum(a * b for a, b in zip(_flat(args[0]), _flat(args[1]))))
     if name == "length":
-        return _f32(math.sqrt(sum(a * a for a in _flat(args[0]))))
+        return round_float32(math.sqrt(sum(a * a for a in _flat(args[0]))))
     return None  # not folded; still a constant expression, just without a known value
 
 

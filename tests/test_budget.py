@@ -60,7 +60,7 @@ def fake_compile(monkeypatch):
     module = types.ModuleType("smcheck.compile")
     module.reads = 3
 
-    def compile_program(frontend, profile):
+    def compile_program(frontend, profile, constants=None):
         text = frontend.sources[frontend.filename]
         if "LOOP" in text and profile == "ps_2_0":
             raise SmcheckError.at(Span(frontend.filename, 2, 1), "unable to unroll loop", code="X3511")
@@ -208,7 +208,6 @@ def test_budget_path_does_not_import_numpy(tmp_path):
     assert done.returncode == 0, done.stderr
 
 
-@pytest.mark.skipif(importlib.util.find_spec("smcheck.compile") is None, reason="smcheck.compile not written yet")
 def test_real_pipeline_on_a_small_shader(tmp_path):
     result = check_file(write(tmp_path, "ps20/real.frag"))
     assert result.counts is not None, [d.message for d in result.diagnostics]

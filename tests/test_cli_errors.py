@@ -272,7 +272,7 @@ def test_compare_json_with_an_infinite_difference_stays_json():
     a = np.zeros((2, 2, 4), np.float32)
     b = a.copy()
     b[0, 0, 0] = np.inf
-    data = cli._finite_or_null(compare_images(a, b).to_json())
+    data = cli.finite_or_null(compare_images(a, b).to_json())
     assert data["max_abs"] is None and data["psnr_db"] is None and data["pixels"] == 4
     assert compare_images(b, b.copy()).max_abs == 0.0  # equal infinities do not differ
 

@@ -564,8 +564,7 @@ def test_invalid_corpus_preprocessor_errors(path):
 
 def test_corpus_preprocesses_cleanly_and_fast():
     files = corpus_files()
-    if not files:
-        pytest.skip("no shader corpus checked out")
+    assert files, "tests/corpus holds no shaders"
     texts = [(str(f), f.read_text(encoding="utf-8")) for f in files]
     best = float("inf")
     for _ in range(3):

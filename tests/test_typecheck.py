@@ -665,14 +665,10 @@ def test_mcguire_2005_style_shader_is_rejected():
 # ---------------------------------------------------------------- the shared corpus
 CORPUS = Path(__file__).parent / "corpus"
 ANNOTATION = re.compile(r"^// E: (\d+):(\d+) (\S.*)$", re.M)
-# Known gaps, not checker bugs: types.py has no unsigned types.
-GAPS = {"v130_tonemap_uint.frag": "no uint in types.py"}
 
 
 @pytest.mark.parametrize("path", sorted((CORPUS / "valid").glob("*.frag")), ids=lambda p: p.name)
 def test_valid_corpus_typechecks(path):
-    if path.name in GAPS:
-        pytest.skip(GAPS[path.name])
     result = compile_source(path.read_text(), path.name)
     assert result.sink.errors == [], result.sink.format(result.sources)
 
