@@ -17,8 +17,8 @@ profile's run-time limits.  docs/interpreter.md explains the design; in short:
 * **Frames**: values live in a frame, a set of whole quads of the tile.  An ``If`` runs each side
   in a frame of only the quads that take it (the other lanes of such a quad ride along as
   *passengers*: they compute, for derivatives, but their effects are masked); lanes that leave
-  (break / continue / return / texkill) drop out, and a loop compacts its frame when fewer than
-  half of its quads are still running.  Values from an outer frame are gathered lazily, only when
+  (break / continue / return / texkill) drop out, and a loop or a narrowed block gathers a
+  smaller frame only when fewer than half of its quads are still running.  Values from an outer frame are gathered lazily, only when
   an instruction reads them.
 * **Closures**: the program is compiled once per :func:`run` into nested Python closures; the
   image is processed in tiles of ``tile_lanes`` lanes (16k: cache-sized temporaries).
@@ -406,10 +406,9 @@ class _Compiler:
         def run(ctx):
             f = ctx.frame
             store = f.tile.locals[lid]
-            lanes = slice(None) if f.gidx is None else f.gidx
-            if index is None:
-                value = store[:width, lanes]
-                f.vals[vid] = value.copy() if f.gidx is None else value  # later stores write in place
+            if index is None:  # a copy either way: later stores write in place
+                rows = store[:width]
+                f.vals[vid] = rows.copy() if f.gidx is None else rows.take(f.gidx, axis=1)
             else:
                 element = _element_index(index(f)[0], local.array, f.n)
                 cols = np.arange(f.n) if f.gidx is None else f.gidx
@@ -554,7 +553,7 @@ class _Compiler:
                     continue
                 if count == ctx.count:
                     return side(ctx)  # every running lane takes this side
-                sub = _narrow(ctx, mask, count, quad)
+                sub = _narrow(ctx, mask, count, quad, COMPACT_BELOW)
                 result = side(sub)
                 sub.flush()
                 if result is not None:
@@ -593,7 +592,7 @@ class _Compiler:
                         go_on &= live
                     count = int(np.count_nonzero(go_on))
                     if count:
-                        sub = it if count == it.count else _narrow(it, go_on, count, quad)
+                        sub = it if count == it.count else _narrow(it, go_on, count, quad, COMPACT_BELOW)
                         st2 = continuing(sub)
                         if sub is not it:
                             sub.flush()
@@ -691,11 +690,13 @@ def _element_index(index: np.ndarray, size: int, n: int) -> np.ndarray:
 
 
 def _write_rows(dest: np.ndarray, comps: tuple[int, ...], lanes, value: np.ndarray) -> None:
-    if comps == tuple(range(comps[0], comps[0] + len(comps))):
+    """``dest[comps, lanes] = value``; an index ``lanes`` scatters row by row (1D scatters are
+    about 2.5x faster than numpy's 2D advanced-index assignment)."""
+    if isinstance(lanes, slice) and comps == tuple(range(comps[0], comps[0] + len(comps))):
         dest[comps[0]:comps[0] + len(comps), lanes] = value
         return
     for k, c in enumerate(comps):
-        dest[c, lanes] = value[k if value.shape[0] > 1 else 0]
+        dest[c][lanes] = value[k if value.shape[0] > 1 else 0]
 
 
 def _tile_index(frame: _Frame, mask: np.ndarray):
@@ -703,14 +704,16 @@ def _tile_index(frame: _Frame, mask: np.ndarray):
     return sel if frame.gidx is None else frame.gidx[sel]
 
 
-def _narrow(ctx: _Ctx, mask: np.ndarray, count: int, quad: int) -> _Ctx:
+def _narrow(ctx: _Ctx, mask: np.ndarray, count: int, quad: int, keep_share: float = 1.0) -> _Ctx:
     """A context for the lanes in ``mask`` (a subset of ctx's live lanes): the same frame with a
-    live mask if every quad keeps a lane, else a child frame of the quads that do."""
+    live mask if at least ``keep_share`` of its quads keep a lane (1.0: every quad), else a child
+    frame of the quads that do.  Blocks pass COMPACT_BELOW: a child frame costs a gather of every
+    outer value it reads, which is worth it only once most quads are idle passengers."""
     frame = ctx.frame
     if quad > 1:
         quads = mask.reshape(-1, quad).any(axis=1)
         kept = int(np.count_nonzero(quads))
-        if kept * quad == frame.n:
+        if kept * quad == frame.n or kept * quad >= keep_share * frame.n:
             return _Ctx(frame, None if count == frame.n else mask, count)
         first = np.flatnonzero(quads) * quad
         idx = (first[:, None] + np.arange(quad)).ravel()
@@ -790,7 +793,7 @@ def _sequence(steps: list[Step], quad: int) -> Callable[[_Ctx], "np.ndarray | No
                 continue
             if count == 0 or i + 1 == len(steps):
                 return status
-            sub = _narrow(ctx, running, count, quad)
+            sub = _narrow(ctx, running, count, quad, COMPACT_BELOW)
             rest = run_from(i + 1, sub)
             sub.flush()
             if rest is not None:

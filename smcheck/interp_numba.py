@@ -36,6 +36,7 @@ import numpy as np
 
 from . import ir
 from .ops import FLT_MAX, OPS, TEXTURE_OPS
+from .sampler import NONFINITE_TEXEL_LIMIT
 
 _F32 = np.float32
 _DERIVATIVE_OPS = frozenset({"dsx", "dsy"})
@@ -167,18 +168,28 @@ def _helpers():
             return np.int64(0)
         return np.int64(f)
 
+    @njit(**opts)
+    def finite_texel(x, nan_value):  # sampler._finite_texel: nan -> nan_value, ±inf -> ±2^24
+        if not (x == x):
+            return nan_value
+        if x == np.inf:
+            return _F32(NONFINITE_TEXEL_LIMIT)
+        if x == -np.inf:
+            return _F32(-NONFINITE_TEXEL_LIMIT)
+        return x
+
     @njit(inline="always", **opts)
     def at_level(fp, table, wf, hf, wi, off, fpx, fpoff, wrap, nearest, level, s, t):
         w = wf[level]
         h = hf[level]
         if nearest:
-            ix = wrap_index(wrap, np.floor(s * w), w)
-            iy = wrap_index(wrap, np.floor(t * h), h)
+            ix = wrap_index(wrap, np.floor(finite_texel(s * w, _F32(0))), w)
+            iy = wrap_index(wrap, np.floor(finite_texel(t * h, _F32(0))), h)
             r = row_index(iy) * wi[level] + row_index(ix) + off[level]
             r = 0 if r < 0 else min(r, table.shape[0] - 1)
             return table[r, 0], table[r, 1], table[r, 2], table[r, 3]
-        x = s * w - _F32(0.5)
-        y = t * h - _F32(0.5)
+        x = finite_texel(s * w - _F32(0.5), _F32(-0.5))
+        y = finite_texel(t * h - _F32(0.5), _F32(-0.5))
         x0 = np.floor(x)
         y0 = np.floor(y)
         ax = x - x0

@@ -141,6 +141,12 @@ class Texture:
         self.offset = np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(np.int64)
         self.table = np.concatenate([d.reshape(-1, 4) for d in data])  # (texels, 4)
         self.footprint = self._build_footprints(data) if dim != "3d" else None
+        self._footprint_rows = None
+        self._plan_cache = None
+        # repeat over power-of-two sizes wraps with an integer mask (same texels as the floor
+        # formula, fewer operations)
+        self.repeat_pow2 = self.wrap == "repeat" and all(
+            int(s) & (int(s) - 1) == 0 for s in np.concatenate([self.width_i, self.height_i]))
 
     # ------------------------------------------------------------ construction
     def _check_level(self, level: np.ndarray, k: int) -> np.ndarray:
@@ -178,6 +184,15 @@ class Texture:
         self.fp_offset = np.concatenate(
             [[0], np.cumsum([t.shape[0] for t in tables])[:-1]]).astype(np.int64)
         return np.ascontiguousarray(np.concatenate(tables))
+
+    @property
+    def footprint_rows(self) -> np.ndarray:
+        """The footprint table channel-major, ``(16, rows)``, built on the first bilinear fetch:
+        one gather along it yields the lerps' contiguous rows (the numba backend reads the
+        row-major ``footprint``)."""
+        if self._footprint_rows is None:
+            self._footprint_rows = np.ascontiguousarray(self.footprint.T)
+        return self._footprint_rows
 
     # ------------------------------------------------------------ public sampling API
     def sample(self, coords: np.ndarray, *, lod=None, ddx=None, ddy=None, bias=None) -> np.ndarray:
@@ -242,80 +257,115 @@ class Texture:
     def _filtered(self, coords, face, lam) -> np.ndarray:
         """(4, lanes): the filter applied at one or two mip levels."""
         if lam is None:
-            return self._at_level(coords, face, 0)
+            return self._at_level(coords, face, self._levels(np.int64(0), coords.dtype))
+        plan = self._mip_plan(lam)
+        a = self._at_level(coords, face, plan.lower)
+        if plan.upper is None:
+            return a
+        b = self._at_level(coords, face, plan.upper)
+        b -= a  # a + frac * (b - a), in place
+        b *= plan.frac
+        b += a
+        return b
+
+    def _mip_plan(self, lam) -> "_MipPlan":
+        """The per-lane mip bookkeeping for ``lam``, reused while the same LODs come back (a
+        loop's textureLod asks for the same levels every iteration; comparing costs one pass)."""
+        cached = self._plan_cache
+        if cached is not None and _same_bits(cached.lam, lam):
+            return cached
         d = np.fmin(np.fmax(lam, 0), self.max_level)  # fmax/fmin also map nan to a bound
         lower = np.floor(d)
-        frac = d - lower
         lv0 = lower.astype(np.int64)
-        lv1 = np.minimum(lv0 + 1, self.max_level)
-        a = self._at_level(coords, face, lv0)
-        if self.max_level == 0:
-            return a
-        b = self._at_level(coords, face, lv1)
-        return a + frac * (b - a)
+        upper = None
+        if self.max_level > 0:
+            upper = self._levels(np.minimum(lv0 + 1, self.max_level), lam.dtype)
+        plan = _MipPlan(lam.copy(), d - lower, self._levels(lv0, lam.dtype), upper)
+        self._plan_cache = plan
+        return plan
 
-    def _at_level(self, coords, face, level) -> np.ndarray:
+    def _levels(self, level, dt) -> "_Levels":
+        """Per-lane sizes and table offsets of mip ``level`` (an int64 array or scalar)."""
+        take = np.take
+        fp = self.footprint is not None
+        return _Levels(
+            level=level, w=take(self.width_f, level).astype(dt, copy=False),
+            h=take(self.height_f, level).astype(dt, copy=False), d=take(self.depth_f, level).astype(dt, copy=False),
+            wi=take(self.width_i, level), hi=take(self.height_i, level), off=take(self.offset, level),
+            fp_x=take(self.fp_extent_x, level) if fp else None,
+            fp_off=take(self.fp_offset, level) if fp else None,
+            fp_layer=take(self.fp_layer, level) if fp else None,
+            mask_x=take(self.width_i - 1, level) if self.repeat_pow2 else None,
+            mask_y=take(self.height_i - 1, level) if self.repeat_pow2 else None)
+
+    def _at_level(self, coords, face, lv: "_Levels") -> np.ndarray:
         """(4, lanes) at one mip level (per lane); the gather paths compute (lanes, 4)."""
         nearest = self.filter == "nearest"
         if self.dim == "3d":
-            return (self._nearest3d(coords, level) if nearest else self._linear3d(coords, level)).T
+            return (self._nearest3d(coords, lv) if nearest else self._linear3d(coords, lv)).T
         if nearest:
-            return self._nearest2d(coords, face, level).T
+            return self._nearest2d(coords, face, lv).T
         if self.footprint is not None:
-            return self._linear2d_footprint(coords, face, level)
-        return self._linear2d_gather(coords, face, level).T
+            return self._linear2d_footprint(coords, face, lv)
+        return self._linear2d_gather(coords, face, lv).T
 
-    def _level_params(self, level, dt):
-        take = np.take
-        return (take(self.width_f, level).astype(dt, copy=False),
-                take(self.height_f, level).astype(dt, copy=False),
-                take(self.width_i, level), take(self.offset, level))
-
-    def _nearest2d(self, coords, face, level):
-        dt = coords.dtype
-        w, h, wi, off = self._level_params(level, dt)
+    def _nearest2d(self, coords, face, lv):
         wrap = _WRAP[self.wrap]
-        ix = wrap(np.floor(coords[0] * w), w)
-        iy = wrap(np.floor(coords[1] * h), h)
-        row = iy.astype(np.int64) * wi + ix.astype(np.int64) + off
+        ix = wrap(np.floor(_finite_texel(coords[0] * lv.w, 0)), lv.w)
+        iy = wrap(np.floor(_finite_texel(coords[1] * lv.h, 0)), lv.h)
+        row = iy.astype(np.int64) * lv.wi + ix.astype(np.int64) + lv.off
         if face is not None:
-            row += face * (wi * np.take(self.height_i, level))
+            row += face * (lv.wi * lv.hi)
         return np.take(self.table, row, axis=0, mode="clip")
 
-    def _linear2d_footprint(self, coords, face, level):
-        dt = coords.dtype
-        w, h, _, _ = self._level_params(level, dt)
-        x = coords[0] * w - dt.type(0.5)
-        y = coords[1] * h - dt.type(0.5)
+    def _linear2d_footprint(self, coords, face, lv):
+        half = coords.dtype.type(0.5)
+        x = _finite_texel(coords[0] * lv.w - half, -half)
+        y = _finite_texel(coords[1] * lv.h - half, -half)
         x0 = np.floor(x)
         y0 = np.floor(y)
         ax = x - x0
         ay = y - y0
-        ex = np.take(self.fp_extent_x, level)
-        fx = _footprint_start(self.wrap, x0, w)
-        fy = _footprint_start(self.wrap, y0, h)
-        row = fy.astype(np.int64) * ex + fx.astype(np.int64) + np.take(self.fp_offset, level)
+        if lv.mask_x is not None:  # repeat, power-of-two sizes: the wrap is an integer mask
+            row = (y0.astype(np.int64) & lv.mask_y) * lv.fp_x
+            row += x0.astype(np.int64) & lv.mask_x
+        else:
+            fx = _footprint_start(self.wrap, x0, lv.w)
+            fy = _footprint_start(self.wrap, y0, lv.h)
+            row = fy.astype(np.int64) * lv.fp_x + fx.astype(np.int64)
+        row += lv.fp_off
         if face is not None:
-            row += face * np.take(self.fp_layer, level)
-        # one gather of (lanes, 16) = t00 t10 t01 t11, then channel-major: contiguous rows make
-        # the lerps 2x faster than on (lanes, 4) column slices
-        t = np.take(self.footprint, row, axis=0, mode="clip").T.copy()
-        top = t[0:4] + ax * (t[4:8] - t[0:4])
-        bottom = t[8:12] + ax * (t[12:16] - t[8:12])
-        return top + ay * (bottom - top)
+            row += face * lv.fp_layer
+        # one gather of 16 channel rows (t00 t10 t01 t11, rgba each) from the channel-major
+        # copy of the table: contiguous rows for the lerps, without a transposing copy
+        t = np.take(self.footprint_rows, row, axis=1, mode="clip")
+        if t.dtype != x.dtype:  # fp64 runs blend in float64, like the coordinates
+            t = t.astype(x.dtype)
+        top, bottom = t[4:8], t[12:16]
+        top -= t[0:4]  # t00 + ax * (t10 - t00), in place
+        top *= ax
+        top += t[0:4]
+        bottom -= t[8:12]
+        bottom *= ax
+        bottom += t[8:12]
+        bottom -= top  # top + ay * (bottom - top)
+        bottom *= ay
+        bottom += top
+        return bottom
 
-    def _linear2d_gather(self, coords, face, level):
+    def _linear2d_gather(self, coords, face, lv):
         dt = coords.dtype
-        w, h, wi, off = self._level_params(level, dt)
+        half = dt.type(0.5)
+        w, h, wi, off = lv.w, lv.h, lv.wi, lv.off
         wrap = _WRAP[self.wrap]
-        x = coords[0] * w - dt.type(0.5)
-        y = coords[1] * h - dt.type(0.5)
+        x = _finite_texel(coords[0] * w - half, -half)
+        y = _finite_texel(coords[1] * h - half, -half)
         x0 = np.floor(x)
         y0 = np.floor(y)
         ax = (x - x0)[:, None]
         ay = (y - y0)[:, None]
         cols = [wrap(x0, w).astype(np.int64), wrap(x0 + 1, w).astype(np.int64)]
-        base = off + (0 if face is None else face * (wi * np.take(self.height_i, level)))
+        base = off + (0 if face is None else face * (wi * lv.hi))
         rows = [wrap(y0, h).astype(np.int64) * wi + base, wrap(y0 + 1, h).astype(np.int64) * wi + base]
         t00, t10, t01, t11 = (np.take(self.table, r + c, axis=0, mode="clip")
                               for r in rows for c in cols)
@@ -323,27 +373,19 @@ class Texture:
         bottom = t01 + ax * (t11 - t01)
         return top + ay * (bottom - top)
 
-    def _params3d(self, level, dt):
-        w, h, wi, off = self._level_params(level, dt)
-        d = np.take(self.depth_f, level).astype(dt, copy=False)
-        hi = np.take(self.height_i, level)
-        return w, h, d, wi, hi, off
-
-    def _nearest3d(self, coords, level):
-        dt = coords.dtype
-        w, h, d, wi, hi, off = self._params3d(level, dt)
+    def _nearest3d(self, coords, lv):
         wrap = _WRAP[self.wrap]
-        ix, iy, iz = (wrap(np.floor(coords[k] * s), s).astype(np.int64)
-                      for k, s in enumerate((w, h, d)))
-        return np.take(self.table, (iz * hi + iy) * wi + ix + off, axis=0, mode="clip")
+        ix, iy, iz = (wrap(np.floor(_finite_texel(coords[k] * s, 0)), s).astype(np.int64)
+                      for k, s in enumerate((lv.w, lv.h, lv.d)))
+        return np.take(self.table, (iz * lv.hi + iy) * lv.wi + ix + lv.off, axis=0, mode="clip")
 
-    def _linear3d(self, coords, level):
-        dt = coords.dtype
-        w, h, d, wi, hi, off = self._params3d(level, dt)
+    def _linear3d(self, coords, lv):
+        half = coords.dtype.type(0.5)
+        wi, hi, off = lv.wi, lv.hi, lv.off
         wrap = _WRAP[self.wrap]
         idx, weights = [], []
-        for k, size in enumerate((w, h, d)):
-            p = coords[k] * size - dt.type(0.5)
+        for k, size in enumerate((lv.w, lv.h, lv.d)):
+            p = _finite_texel(coords[k] * size - half, -half)
             p0 = np.floor(p)
             weights.append((p - p0)[:, None])
             idx.append((wrap(p0, size).astype(np.int64), wrap(p0 + 1, size).astype(np.int64)))
@@ -360,6 +402,48 @@ class Texture:
 
         near, far = plane(z0), plane(z1)
         return near + az * (far - near)
+
+
+class _Levels:
+    """One mip level per lane: sizes (float for scaling, int for indexing) and table offsets."""
+
+    __slots__ = ("level", "w", "h", "d", "wi", "hi", "off", "fp_x", "fp_off", "fp_layer",
+                 "mask_x", "mask_y")
+
+    def __init__(self, **fields):
+        for name, value in fields.items():
+            setattr(self, name, value)
+
+
+class _MipPlan:
+    """What trilinear filtering derives from λ alone: both levels and their blend weight."""
+
+    __slots__ = ("lam", "frac", "lower", "upper")
+
+    def __init__(self, lam, frac, lower: _Levels, upper: "_Levels | None"):
+        self.lam, self.frac, self.lower, self.upper = lam, frac, lower, upper
+
+
+def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether two float arrays hold the same bit patterns (nan and -0.0 included)."""
+    if a.shape != b.shape or a.dtype != b.dtype:
+        return False
+    bits = np.uint32 if a.dtype == np.float32 else np.uint64
+    return bool(np.array_equal(a.view(bits), b.view(bits)))
+
+
+# Texel-space coordinates are clamped to this magnitude when not finite: float32 has no
+# fraction left there, so the fetch is a single texel (weight 0), like hardware's fixed point.
+NONFINITE_TEXEL_LIMIT = float(2**24)
+
+
+def _finite_texel(x: np.ndarray, nan_value) -> np.ndarray:
+    """``x`` with nan replaced by ``nan_value`` (where coordinate 0 lands) and ±inf clamped to
+    ±2^24, so a non-finite coordinate reads a defined texel instead of filtering to nan.
+    Finite values are untouched; the check is one summing pass."""
+    if np.isfinite(x.sum()):
+        return x
+    return np.nan_to_num(x, nan=nan_value, posinf=NONFINITE_TEXEL_LIMIT, neginf=-NONFINITE_TEXEL_LIMIT)
 
 
 def fast_log2(x):

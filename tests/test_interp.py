@@ -463,3 +463,23 @@ def test_numba_backend_matches_numpy_bit_for_bit(limits):
     assert want.discarded.any() and not want.discarded.all()  # the probe really kills some lanes
     if limits is not None:
         assert want.limit_hit.any()
+
+
+def test_numba_backend_matches_numpy_on_non_finite_coordinates():
+    """nan / ±inf coordinates read the sampler's defined texel on both backends (not nan)."""
+    pytest.importorskip("numba", reason="the numba backend is optional: pip install 'smcheck[fast]'")
+    inputs, uniforms, textures, covered = probe_inputs()
+    uv = inputs["uv"].copy()
+    uv[0, 8::37], uv[1, 20::41], uv[0, 30::53] = np.nan, np.inf, -np.inf
+    b = B()
+    coord = b.input("uv", 2)
+    b.out(b.op("texldl", coord, 0.7, width=4, sampler="mips", dim="2d"))
+    b.out(b.op("texld", b.op("mul", coord, 3.0), width=4, sampler="tiles", dim="2d"), "color1")
+    program = b.program("ps_3_0", color0=4, color1=4)
+    with np.errstate(all="ignore"):
+        want = run(program, {"uv": uv}, {}, textures, covered=covered)
+        got = run(program, {"uv": uv}, {}, textures, covered=covered, backend="numba")
+    assert got.backend == "numba", got.fallback_reason
+    for target in want.colors:
+        assert np.isfinite(want.colors[target]).all()
+        np.testing.assert_array_equal(got.colors[target], want.colors[target])

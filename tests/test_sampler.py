@@ -221,3 +221,29 @@ def test_bad_textures_are_diagnosed():
         Texture([np.zeros((4, 4, 4), np.uint8)], wrap="border")
     with pytest.raises(SmcheckError, match="texel type"):
         Texture([np.zeros((4, 4, 4), np.int32)])
+
+
+@pytest.mark.parametrize("filter", ["nearest", "linear", "trilinear"])
+@pytest.mark.parametrize("wrap", ["repeat", "clamp", "mirror"])
+def test_non_finite_coordinates_read_a_defined_texel(filter, wrap):
+    """Hardware fetches some texel for a nan / inf coordinate; the sampler's defined choice is
+    nan -> coordinate 0 and ±inf -> ±2^24 texels (where float32 has no fraction left)."""
+    tex = Texture(level_marked_mips(8) if filter == "trilinear" else [coordinate_texture(8, 4)],
+                  filter=filter, wrap=wrap)
+    nan, inf = F32(np.nan), F32(np.inf)
+    s = np.array([nan, 0.3, inf, -inf, nan], F32)
+    t = np.array([0.6, nan, 0.25, 0.75, inf], F32)
+    lod = np.full(5, 1.5, F32)
+    with np.errstate(invalid="ignore", over="ignore"):
+        got = tex.sample(np.stack([s, t]), lod=lod)
+    assert np.isfinite(got).all()
+    far = F32(2.0**24)  # in texels: as a coordinate, ±2^24 / size of the level read
+
+    def expected(s_value, t_value):
+        return tex.sample(lanes([s_value], [t_value]), lod=lod[:1])[:, 0]
+
+    np.testing.assert_array_equal(got[:, 0], expected(0.0, 0.6))
+    np.testing.assert_array_equal(got[:, 1], expected(0.3, 0.0))
+    if filter != "trilinear":  # one level of 8 x 4 texels: ±inf lands on the texel of ±2^24
+        np.testing.assert_array_equal(got[:, 2], expected(far / 8, 0.25))
+        np.testing.assert_array_equal(got[:, 3], expected(-far / 8, 0.75))
