@@ -3,24 +3,28 @@
 Rows (wall time of the whole command or loop, median of ``--runs`` fresh runs):
 
 - smcheck budget, ONE process, every corpus shader for ps_2_0 and again for ps_3_0;
+- the same from another copy of the package (``--baseline-tree DIR``, a folder holding an
+  ``smcheck/`` package, e.g. an older checkout): before/after numbers from the same run;
 - glslangValidator once per file (front end only: what a CI lint would otherwise run);
 - the reference compiler (``/work/shared/reference/refcompile.sh FILE PROFILE``, Microsoft's
   d3dcompiler_47 under Wine) once per file and profile — slow, so it runs once (``--ref-runs``).
 
     .venv/bin/python benchmarks/bench_budget.py
     .venv/bin/python benchmarks/bench_budget.py --runs 5 --ref-runs 0    # skip the reference
+    .venv/bin/python benchmarks/bench_budget.py --ref-runs 0 --baseline-tree /tmp/old  # vs /tmp/old/smcheck
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import statistics
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_frontend import CORPUS, SMCHECK, corpus_files, wall_time  # noqa: E402
+from bench_frontend import CORPUS, PYTHON, SMCHECK, corpus_files, wall_time  # noqa: E402
 
 REFCOMPILE = Path("/work/shared/reference/refcompile.sh")
 PROFILES = ("ps_2_0", "ps_3_0")
@@ -30,6 +34,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--ref-runs", type=int, default=1)
+    parser.add_argument("--baseline-tree", type=Path, help="folder with another smcheck/ package to time too")
     args = parser.parse_args()
     files = corpus_files()
     rows: list[tuple[str, list[float]]] = []
@@ -37,6 +42,10 @@ def main() -> int:
     smcheck = [[str(SMCHECK), "budget", "--profile", p, "--format", "json", str(CORPUS)] for p in PROFILES]
     rows.append((f"smcheck budget, 1 process per profile ({len(files)} files x 2)",
                  [wall_time(smcheck)[0] for _ in range(args.runs)]))
+    if args.baseline_tree:  # -P: the package comes from PYTHONPATH, not the editable install
+        env = {**os.environ, "PYTHONPATH": str(args.baseline_tree.resolve())}
+        baseline = [[str(PYTHON), "-P", "-m", "smcheck", *command[1:]] for command in smcheck]
+        rows.append((f"  the same, from {args.baseline_tree}", [wall_time(baseline, env)[0] for _ in range(args.runs)]))
     glslang = shutil.which("glslangValidator")
     if glslang:
         loop = [[glslang, str(f)] for f in files]

@@ -72,7 +72,14 @@ class Src:
 
     @property
     def components(self) -> tuple[int, ...]:
-        return self.swizzle if self.swizzle is not None else tuple(range(self.ref.width))
+        swizzle = self.swizzle
+        if swizzle is not None:
+            return swizzle
+        width = self.ref.width
+        return _IDENTITY[width] if width < len(_IDENTITY) else tuple(range(width))
+
+
+_IDENTITY = tuple(tuple(range(w)) for w in range(17))  # identity reads, shared (hot in every pass)
 
 
 def const(*values: float) -> Src:
@@ -197,19 +204,35 @@ class Program:
 
 # ---------------------------------------------------------------- walking
 def walk(block: Block) -> Iterator[Item]:
-    """Every item of ``block`` and its nested blocks, in program order."""
-    for item in block.items:
-        yield item
-        if isinstance(item, If):
-            yield from walk(item.then)
-            yield from walk(item.otherwise)
-        elif isinstance(item, Loop):
-            yield from walk(item.body)
-            yield from walk(item.continuing)
+    """Every item of ``block`` and its nested blocks, in program order.
+
+    An explicit stack instead of nested generators: an item at nesting depth d would otherwise
+    pass through d generators.  A nested block's ``items`` are read when the walk reaches it, as
+    the recursive definition would (callers may replace them while walking).
+    """
+    stack: list = [iter(block.items)]
+    while stack:
+        top = stack.pop()
+        if isinstance(top, If):  # the then-branch is done: the else-branch next
+            stack.append(iter(top.otherwise.items))
+            continue
+        if isinstance(top, Loop):
+            stack.append(iter(top.continuing.items))
+            continue
+        for item in top:
+            yield item
+            if isinstance(item, If):
+                stack += (top, item, iter(item.then.items))
+                break
+            if isinstance(item, Loop):
+                stack += (top, item, iter(item.body.items))
+                break
 
 
 def instructions(block: Block) -> Iterator[Inst]:
-    return (item for item in walk(block) if isinstance(item, Inst))
+    for item in walk(block):
+        if isinstance(item, Inst):
+            yield item
 
 
 # ---------------------------------------------------------------- printing

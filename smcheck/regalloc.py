@@ -62,12 +62,6 @@ def allocate(program: ir.Program, texture_write_full: bool = False) -> Allocatio
     return pack(ranges)
 
 
-def _texture_coordinates(program: ir.Program) -> set[ir.Value]:
-    """Values read as the coordinate of a texture fetch (ps_2_x: ``texld r1, r0`` takes no swizzle)."""
-    return {inst.args[0].ref for inst in ir.instructions(program.body)
-            if inst.op in TEXTURE_OPS and inst.args and isinstance(inst.args[0].ref, ir.Value)}
-
-
 # ---------------------------------------------------------------- liveness
 @dataclass
 class _Numbering:
@@ -75,8 +69,9 @@ class _Numbering:
     uses: dict = field(default_factory=dict)  # Value -> [(position, components)]
     local_access: dict = field(default_factory=dict)  # Local -> [(position, is_store)]
     alias: dict = field(default_factory=dict)  # load result Value -> Local
-    loops_at: dict = field(default_factory=dict)  # position -> tuple of open loop ids
+    loops_at: dict = field(default_factory=dict)  # position -> open loop ids (absent: none open)
     loops: list = field(default_factory=list)  # loop id -> [start, end]
+    coordinates: set = field(default_factory=set)  # Values read as a texture fetch's coordinate
     position: int = 0
 
 
@@ -86,7 +81,7 @@ def live_ranges(program: ir.Program, texture_write_full: bool = False) -> list[L
     ranges = [_value_range(v, numbering, texture_write_full) for v in numbering.defs]
     ranges = [r for r in ranges if r is not None]
     if texture_write_full:  # the same profiles (ps_2_x) allow no swizzle on a texld coordinate
-        coordinates = _texture_coordinates(program)
+        coordinates = numbering.coordinates
         for rng in ranges:
             rng.anchored = rng.owner in coordinates
     for local in numbering.local_access:
@@ -115,25 +110,49 @@ def _number_block(block: ir.Block, n: _Numbering, open_loops: tuple[int, ...]) -
 
 
 def _number_inst(inst: ir.Inst, n: _Numbering, open_loops: tuple[int, ...]) -> None:
+    # The hot loop of every register count (schedule counts each trial order): _read inlined.
+    position = n.position
+    alias, uses, local_access = n.alias, n.uses, n.local_access
     for src in inst.args:
-        _read(src, n, open_loops)
-    local = inst.attrs.get("local")
-    if isinstance(local, ir.Local) and inst.op in ("load", "store"):
-        is_store = inst.op == "store"
-        n.local_access.setdefault(local, []).append((n.position + (1 if is_store else 0), is_store))
+        ref = src.ref
+        if not isinstance(ref, ir.Value):
+            continue
+        local = alias.get(ref)
+        if local is not None:  # reading a load result reads the local's register
+            local_access[local].append((position, False))
+        else:
+            swizzle = src.swizzle
+            comps = swizzle if swizzle is not None else (_IDENTITY.get(ref.width) or tuple(range(ref.width)))
+            reads = uses.get(ref)
+            if reads is None:
+                uses[ref] = [(position, comps)]
+            else:
+                reads.append((position, comps))
+    op = inst.op
+    local = inst.attrs.get("local") if op in ("load", "store") else None
+    if isinstance(local, ir.Local):
+        is_store = op == "store"
+        local_access.setdefault(local, []).append((position + 1 if is_store else position, is_store))
         if inst.result is not None and not is_store:
-            n.alias[inst.result] = local
+            alias[inst.result] = local
     elif inst.result is not None:
-        n.defs[inst.result] = (n.position + 1, inst)
-    n.loops_at[n.position] = open_loops
-    n.loops_at[n.position + 1] = open_loops
-    n.position += 2
+        n.defs[inst.result] = (position + 1, inst)
+    if op in TEXTURE_OPS and inst.args and isinstance(inst.args[0].ref, ir.Value):
+        n.coordinates.add(inst.args[0].ref)
+    if open_loops:
+        n.loops_at[position] = open_loops
+        n.loops_at[position + 1] = open_loops
+    n.position = position + 2
+
+
+_IDENTITY = {w: tuple(range(w)) for w in range(1, 17)}
 
 
 def _read(src: ir.Src, n: _Numbering, open_loops: tuple[int, ...]) -> None:
     if not isinstance(src.ref, ir.Value):
         return
-    n.loops_at[n.position] = open_loops
+    if open_loops:
+        n.loops_at[n.position] = open_loops
     local = n.alias.get(src.ref)
     if local is not None:  # reading a load result reads the local's register
         n.local_access[local].append((n.position, False))
@@ -145,10 +164,16 @@ def _value_range(value: ir.Value, n: _Numbering, texture_write_full: bool) -> Li
     start, inst = n.defs[value]
     if inst.op in NOT_TEMPS:
         return None
-    uses = n.uses.get(value, [])
-    end = max((_extend_over_loops(start, p, n) for p, _ in uses), default=start + 1)
-    read = {c for _, comps in uses for c in comps}
-    width = max(1, len(read)) if uses else value.width
+    uses = n.uses.get(value)
+    if not uses:
+        width, end = value.width, start + 1
+    else:
+        loops_at = n.loops_at
+        end = max(_extend_over_loops(start, p, n) if p in loops_at else p for p, _ in uses)
+        if len(uses) == 1:
+            width = max(1, len(set(uses[0][1])))
+        else:
+            width = max(1, len({c for _, comps in uses for c in comps}))
     written = 4 if (texture_write_full and inst.op in TEXTURE_OPS) else width
     return LiveRange(value, start, end, width, max(0, written - width))
 
@@ -178,32 +203,112 @@ def _private_to_iteration(accesses: list[tuple[int, bool]], loop: list[int]) -> 
     return len(inside) == len(accesses) and inside[0][1]
 
 
+class StraightLineTemps:
+    """``allocate(...).registers`` for many orderings of one block of plain instructions.
+
+    Without control flow a live range is fixed by *which* instructions define and read a value;
+    only their positions change with the order.  So the order-free part of :func:`live_ranges`
+    (who reads what, widths, full texture writes, anchoring) is worked out once, and each
+    ordering only places it (texture-first scheduling tries one ordering per hoisted fetch)::
+
+        temps = StraightLineTemps(block.items, texture_write_full=True)
+        temps.registers(reordered_items) == allocate(Program(Block(reordered_items)), True).registers
+
+    Every ordering must contain the same instructions, each after the producers of its operands.
+    """
+
+    def __init__(self, items: list[ir.Inst], texture_write_full: bool = False) -> None:
+        alias: dict[ir.Value, ir.Local] = {}
+        defined: list[ir.Inst] = []
+        readers: dict[ir.Value, list[ir.Inst]] = {}
+        reads: dict[ir.Value, set] = {}
+        coordinates = set()
+        # local -> [(inst, position offset)]: a store writes at 2i + 1, a load and a read at 2i
+        self._locals: dict[ir.Local, list[tuple[ir.Inst, int]]] = {}
+        for inst in items:
+            for src in inst.args:
+                ref = src.ref
+                if not isinstance(ref, ir.Value):
+                    continue
+                if ref in alias:  # reading a load result reads the local's register
+                    self._locals[alias[ref]].append((inst, 0))
+                else:
+                    readers.setdefault(ref, []).append(inst)
+                    reads.setdefault(ref, set()).update(src.components)
+            local = inst.attrs.get("local") if inst.op in ("load", "store") else None
+            if isinstance(local, ir.Local):
+                is_store = inst.op == "store"
+                self._locals.setdefault(local, []).append((inst, 1 if is_store else 0))
+                if inst.result is not None and not is_store:
+                    alias[inst.result] = local
+            elif inst.result is not None and inst.op not in NOT_TEMPS:
+                defined.append(inst)
+            if texture_write_full and inst.op in TEXTURE_OPS and inst.args and isinstance(inst.args[0].ref, ir.Value):
+                coordinates.add(inst.args[0].ref)
+        # id(defining inst) -> (Value, its readers, width, spill, anchored), as _value_range has them
+        self._values: dict[int, tuple] = {}
+        for inst in defined:
+            value = inst.result
+            width = max(1, len(reads[value])) if value in readers else value.width
+            written = 4 if (texture_write_full and inst.op in TEXTURE_OPS) else width
+            self._values[id(inst)] = (value, tuple(readers.get(value, ())), width, max(0, written - width),
+                                      value in coordinates)
+
+    def registers(self, order: list[ir.Inst]) -> int:
+        position = {id(inst): 2 * i for i, inst in enumerate(order)}
+        values = self._values
+        ranges = []
+        for inst in order:  # values in definition order, then locals in first-access order
+            known = values.get(id(inst))
+            if known is None:
+                continue
+            value, readers, width, spill, anchored = known
+            start = position[id(inst)] + 1
+            end = max([position[id(r)] for r in readers]) if readers else start + 1
+            ranges.append(LiveRange(value, start, end, width, spill, anchored))
+        spans = []
+        for local, accesses in self._locals.items():
+            places = [position[id(inst)] + offset for inst, offset in accesses]
+            spans.append((min(places), max(places), local))
+        for start, end, local in sorted(spans, key=lambda span: span[0]):
+            end = max(end, start + 1)
+            for index in range(local.array or 1):
+                for chunk in range(0, local.width, 4):  # a mat3 local is three registers
+                    owner = (local, index, chunk) if (local.array or local.width > 4) else local
+                    ranges.append(LiveRange(owner, start, end, min(4, local.width - chunk)))
+        return pack(ranges).registers
+
+
 # ---------------------------------------------------------------- packing
 def pack(ranges: list[LiveRange]) -> Allocation:
     """Best-fit placement of live ranges into vec4 registers, by component."""
     free_at: list[list[int]] = []  # register -> component -> position it becomes free
     placement = {}
     for rng in sorted(ranges, key=lambda r: (r.start, -(r.width + r.spill))):
-        need = min(4, rng.width + rng.spill)
-        reg = _best_register(free_at, rng.start, need, rng.anchored)
+        start, width = rng.start, rng.width
+        need = min(4, width + rng.spill)
+        reg = _best_register(free_at, start, need, rng.anchored)
         if reg is None:
             free_at.append([0, 0, 0, 0])
             reg = len(free_at) - 1
-        comps = [c for c in range(4) if free_at[reg][c] <= rng.start][:need]
-        if rng.anchored:
-            comps = list(range(need))
+        free = free_at[reg]
+        comps = list(range(need)) if rng.anchored else [c for c in range(4) if free[c] <= start][:need]
         for i, comp in enumerate(comps):
-            free_at[reg][comp] = rng.end if i < rng.width else rng.start + 1
-        placement[rng.owner] = (reg, tuple(comps[: rng.width]))
+            free[comp] = rng.end if i < width else start + 1
+        placement[rng.owner] = (reg, tuple(comps[:width]))
     return Allocation(len(free_at), placement, ranges)
 
 
 def _best_register(free_at: list[list[int]], start: int, need: int, anchored: bool = False) -> int | None:
+    """The register with the fewest free components that still has ``need`` (the first such)."""
     best, best_free = None, 5
-    for reg, comps in enumerate(free_at):
-        free = sum(1 for t in comps if t <= start)
-        if anchored and any(t > start for t in comps[:need]):
+    for reg, (a, b, c, d) in enumerate(free_at):
+        free = (a <= start) + (b <= start) + (c <= start) + (d <= start)
+        if free < need or free >= best_free:
             continue
-        if need <= free < best_free:
-            best, best_free = reg, free
+        if anchored and (a > start or (need > 1 and b > start) or (need > 2 and c > start) or (need > 3 and d > start)):
+            continue
+        best, best_free = reg, free
+        if free == need:  # no register can fit tighter
+            break
     return best

@@ -10,7 +10,9 @@ that broke it.  The pipelines (docs/ir.md explains the order):
   relative addressing of temps); ifconvert only flattens Ifs free of loops and breaks, the _abs
   source modifier is used, and vectorise packs narrow instructions into vec4 ones (then cleanup*).
 
-``cleanup*`` = mem2reg, fold, copyprop, cse, dce repeated until nothing changes.
+``cleanup*`` = mem2reg, fold, copyprop, cse, dce repeated until nothing changes.  Every pass
+reports truthfully whether it changed the IR; :func:`run_pipeline` relies on that to skip a pass
+whose input is the program it last left unchanged.
 """
 
 from __future__ import annotations
@@ -52,12 +54,29 @@ def pipeline_for(profile: str) -> list:
 
 
 def run_pipeline(program: ir.Program, ctx: PassContext, *, check: bool = False, max_rounds: int = 12) -> ir.Program:
+    """Run ``ctx.profile``'s stages on ``program``; ``check`` verifies the IR after every pass.
+
+    A pass that changed nothing is not run again until another pass changes the program: it
+    would see the same IR and change nothing again (every pass is deterministic, and returns
+    True whenever it edits anything).  So the last round of a fixed point re-runs only the
+    passes after the last change, and a cleanup after a pass that did nothing costs nothing.
+    """
     from ..ircheck import check_program
 
+    edits = 0  # how many pass runs have changed the program so far
+    unchanged_at: dict[str, int] = {}  # pass NAME -> ``edits`` when it last ran and changed nothing
+
     def apply(module) -> bool:
+        nonlocal edits
+        if unchanged_at.get(module.NAME) == edits:
+            return False
         changed = module.run(program, ctx)
         if check:
             check_program(program, after=module.NAME)
+        if changed:
+            edits += 1
+        else:
+            unchanged_at[module.NAME] = edits
         return changed
 
     for stage in pipeline_for(ctx.profile):

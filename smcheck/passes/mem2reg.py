@@ -91,7 +91,8 @@ def _walk(block: Block, state: State, mapping: dict[Value, Src]) -> bool:
     items = []
     for item in block.items:
         if isinstance(item, Inst):
-            item.args = tuple(_resolve(a, mapping) for a in item.args)
+            if mapping and any(isinstance(a.ref, Value) and a.ref in mapping for a in item.args):
+                item.args = tuple(_resolve(a, mapping) for a in item.args)
             if item.op == "store":
                 _store(item, state)
             elif item.op == "load":
@@ -209,7 +210,10 @@ def _merge(item: If, then_state: State, else_state: State) -> State:
         other = else_state.get(slot)
         if other is None:
             continue
-        merged[slot] = [a if a is not None and b is not None and _same(a, b) else None
+        if other is comps:  # neither branch stored it (states never edit a slot's list in place)
+            merged[slot] = comps
+            continue
+        merged[slot] = [a if a is not None and b is not None and (a is b or _same(a, b)) else None
                         for a, b in zip(comps, other)]
     return merged
 

@@ -37,9 +37,12 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
     block = program.body
     if not all(isinstance(item, Inst) for item in block.items):
         return False
+    from ..regalloc import StraightLineTemps
+
     limit = _temp_limit(ctx.profile) - HOIST_RESERVE
     items = outputs_early(block.items)
-    order = texture_first_order(items, lambda items: _temps(program, outputs_early(items)) <= limit)
+    temps = StraightLineTemps(items, texture_write_full=True)  # allocate()'s count, per trial order
+    order = texture_first_order(items, lambda items: temps.registers(outputs_early(items)) <= limit)
     order = outputs_early(order)
     if order == block.items:
         return False
@@ -136,14 +139,6 @@ def _operand_closure(inst: Inst, producers: dict[Value, Inst]) -> list[Inst] | N
         seen[id(cur)] = cur
         stack.extend(producers[a.ref] for a in cur.args if isinstance(a.ref, Value) and a.ref in producers)
     return list(seen.values())
-
-
-def _temps(program: ir.Program, items: list[Inst]) -> int:
-    from ..regalloc import allocate
-
-    trial = ir.Program(ir.Block(list(items)), program.inputs, program.uniforms, program.samplers,
-                       program.outputs, program.locals, program.file, program.profile)
-    return allocate(trial, texture_write_full=True).registers
 
 
 def _temp_limit(profile: str) -> int:

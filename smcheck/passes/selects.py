@@ -32,8 +32,9 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
         items: list = []
         for item in block.items:
             if isinstance(item, Inst) and item.op == "cmp":
+                before = item.args
                 fused = _fuse_select(item, defs, ctx)
-                changed |= len(fused) > 1 or fused[0] is not item
+                changed |= len(fused) > 1 or fused[0] is not item or item.args is not before
                 items += fused
                 continue
             items.append(item)

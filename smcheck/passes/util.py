@@ -53,14 +53,21 @@ def all_srcs(program: ir.Program) -> Iterator[Src]:
 
 def use_counts(program: ir.Program) -> dict[Value, int]:
     counts: dict[Value, int] = {}
-    for src in all_srcs(program):
-        if isinstance(src.ref, Value):
-            counts[src.ref] = counts.get(src.ref, 0) + 1
+    get = counts.get
+    for item in ir.walk(program.body):  # all_srcs, unrolled: every pass calls this
+        if isinstance(item, Inst):
+            for src in item.args:
+                ref = src.ref
+                if isinstance(ref, Value):
+                    counts[ref] = get(ref, 0) + 1
+        elif isinstance(item, If) and isinstance(item.cond.ref, Value):
+            counts[item.cond.ref] = get(item.cond.ref, 0) + 1
     return counts
 
 
 def definitions(program: ir.Program) -> dict[Value, Inst]:
-    return {inst.result: inst for inst in ir.instructions(program.body) if inst.result is not None}
+    return {item.result: item for item in ir.walk(program.body)
+            if isinstance(item, Inst) and item.result is not None}
 
 
 def rewrite_srcs(program: ir.Program, fn: Callable[[Src], Src]) -> bool:
@@ -68,10 +75,13 @@ def rewrite_srcs(program: ir.Program, fn: Callable[[Src], Src]) -> bool:
     changed = False
     for item in ir.walk(program.body):
         if isinstance(item, Inst):
-            new = tuple(fn(a) for a in item.args)
-            if any(n is not o for n, o in zip(new, item.args)):
-                item.args = new
-                changed = True
+            args = item.args
+            new = tuple(map(fn, args))
+            for n, o in zip(new, args):
+                if n is not o:
+                    item.args = new
+                    changed = True
+                    break
         elif isinstance(item, If):
             new_cond = fn(item.cond)
             if new_cond is not item.cond:
@@ -126,9 +136,11 @@ def const_src(values) -> Src:
 
 def const_values(src: Src) -> tuple[float, ...] | None:
     """The values a constant Src reads (swizzle and modifiers applied), else None."""
-    if not isinstance(src.ref, Const):
+    ref = src.ref
+    if not isinstance(ref, Const):
         return None
-    vals = [src.ref.values[i] for i in src.components]
+    values, swizzle = ref.values, src.swizzle
+    vals = values if swizzle is None else [values[i] for i in swizzle]
     if src.abs:
         vals = [abs(v) for v in vals]
     if src.neg:
@@ -145,18 +157,32 @@ def widen(src: Src, width: int) -> Src:
     """``src`` replicated to ``width`` components when it is a scalar (D3D replicate swizzle)."""
     if src.width == width or src.width != 1:
         return src
-    return compose(Src(Value(1), (0,) * width), src)
+    return _read_components(src, (src.components[0],) * width)
 
 
 def component(src: Src, i: int) -> Src:
     """The ``i``-th component of ``src`` as a scalar Src."""
-    return compose(Src(Value(src.width), (i,)), src)
+    inner = src.components
+    return _read_components(src, (inner[0] if len(inner) == 1 else inner[i],))
+
+
+def _read_components(src: Src, swizzle: tuple[int, ...]) -> Src:
+    """``compose(Src(<any>, ...), src)`` for a plain (unmodified) use reading ``swizzle`` of ``src``'s
+    value, without building the placeholder use (hot: mem2reg splits every store into components)."""
+    ref = src.ref
+    if isinstance(ref, Const):
+        vals = [ref.values[i] for i in swizzle]
+        if src.abs:
+            vals = [abs(v) for v in vals]
+        return const_src([-v if src.neg else v for v in vals])
+    return make_src(ref, swizzle, src.neg, src.abs)
 
 
 def src_key(src: Src) -> tuple:
-    if isinstance(src.ref, Const):
+    ref = src.ref
+    if isinstance(ref, Const):
         return ("c", const_values(src))
-    return ("v", src.ref.id, src.components, src.neg, src.abs)
+    return ("v", ref.id, src.components, src.neg, src.abs)
 
 
 def same_src(a: Src, b: Src) -> bool:
