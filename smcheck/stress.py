@@ -15,14 +15,17 @@ vector ``tsE``, one light vector ``tsL`` and one pixel footprint.  The families 
 ``lod``         pixel footprints from 1e-7 to 100 uv per pixel (LOD extremes)
 
 Per case the report gives the largest error against fp64 over the probe's lanes (colour, and
-gl_FragDepth where written), the share of lanes over 1/255, the lanes with a NaN/Inf output,
-the largest uv offset of the shading fetch (the ``colorMap`` read), how far that uv moved from
-the fp64 one in texels, and the failure mode by name with a short explanation.
+gl_FragDepth where written), the share of lanes over 1/255, the lanes with a NaN/Inf output and
+those with a NaN/Inf texture coordinate (the sampler reads a defined texel for one, as hardware
+does, so it no longer reaches the colour), the largest uv offset of the shading fetch (the
+``colorMap`` read), how far that uv moved from the fp64 one in texels, and the failure mode by
+name with a short explanation.
 
 A probe is *valid* when the view is a real one (N·V > 0, |tsE| in the scene range
 [VALID_EYE_LENGTH]) and every uniform is finite and sensible: a valid probe must never produce a
-NaN/Inf at fp64, fp32 or fp24, nor at fp16 while fp16 can hold the shader's intermediate values
-(``FP16_SAFE``).  docs/stability.md has the findings and the documented error bounds.
+NaN/Inf, in the output or a texture coordinate, at fp64, fp32 or fp24, nor at fp16 while fp16
+can hold the shader's intermediate values (``FP16_SAFE``).  docs/stability.md has the findings
+and the documented error bounds.
 
     >>> probe = Probe("view", "N·V=0.5", 0.5, True, n_dot_v=0.5)
     >>> eye = probe_lanes(probe, 1, Light((0.0, 0.0, 1.0)))["tangent_eye"][:, 0]
@@ -283,15 +286,22 @@ def probe_lanes(probe: Probe, quads: int, light: Light, seed: int = 1) -> dict[s
 
 
 class RecordingTexture:
-    """A ``sampler.Texture`` that remembers the coordinates of every full-width fetch.
+    """A ``sampler.Texture`` that remembers what every fetch was asked to read.
 
     The shipped shaders read ``colorMap`` once, after any march, at the uv they shade, so the
-    last full-width ``colorMap`` fetch is the shading uv of every lane.
+    last full-width ``colorMap`` fetch is the shading uv of every lane.  The sampler reads a
+    defined texel for a NaN / ±inf coordinate (docs/interpreter.md), so a non-finite coordinate
+    no longer shows in the output: it is counted here instead.  Full-width fetches give it per
+    lane (``nan_lanes`` / ``inf_lanes``); a narrowed fetch (a loop or branch that still runs only
+    some quads) cannot be mapped to lanes, so it only counts (``narrow_nonfinite``).
     """
 
     def __init__(self, texture, lanes: int):
         self._texture, self._lanes = texture, lanes
         self.coords: list[np.ndarray] = []
+        self.nan_lanes = np.zeros(lanes, bool)
+        self.inf_lanes = np.zeros(lanes, bool)
+        self.narrow_nonfinite = 0
 
     def __getattr__(self, name):
         return getattr(self._texture, name)
@@ -300,6 +310,10 @@ class RecordingTexture:
         coords = np.asarray(coords)
         if coords.shape[-1] == self._lanes:
             self.coords.append(np.array(coords[:2], np.float64))
+            self.nan_lanes |= np.isnan(coords).any(axis=0)
+            self.inf_lanes |= np.isinf(coords).any(axis=0)
+        elif not np.isfinite(coords).all():
+            self.narrow_nonfinite += 1
         return self._texture.sample(coords, **kwargs)
 
 
@@ -312,6 +326,9 @@ class Outputs:
     tex_coord: np.ndarray  # (2, lanes), float64
     limit_hit: np.ndarray  # (lanes,)
     texture_reads: np.ndarray  # (lanes,)
+    nan_coord: np.ndarray  # (lanes,): some full-width fetch of any texture had a NaN coordinate
+    inf_coord: np.ndarray  # (lanes,): ... an infinite one
+    narrow_nonfinite: int  # narrowed fetches with a non-finite coordinate, over the whole run
 
 
 def run_probes(target: Target, probes: Sequence[Probe], mode: str, quads: int) -> list[Outputs]:
@@ -334,20 +351,35 @@ def run_probes(target: Target, probes: Sequence[Probe], mode: str, quads: int) -
     table = np.concatenate(columns).T
     recorder = textures.get("colorMap")
     shading = recorder.coords[-1] if recorder is not None and recorder.coords else None
+    nan_coord = np.any([t.nan_lanes for t in textures.values()] or [np.zeros(n, bool)], axis=0)
+    inf_coord = np.any([t.inf_lanes for t in textures.values()] or [np.zeros(n, bool)], axis=0)
+    narrow = sum(t.narrow_nonfinite for t in textures.values())
     out, start = [], 0
     for lv in lanes:
         stop = start + lv["texcoord"].shape[1]
         out.append(Outputs(table[start:stop], None if shading is None else shading[:, start:stop],
-                           lv["texcoord"], result.limit_hit[start:stop], result.texture_reads[start:stop]))
+                           lv["texcoord"], result.limit_hit[start:stop], result.texture_reads[start:stop],
+                           nan_coord[start:stop], inf_coord[start:stop], narrow))
         start = stop
     return out
 
 
+def run_attributed(target: Target, probes: Sequence[Probe], mode: str, quads: int) -> list[Outputs]:
+    """``run_probes``, but a narrowed fetch with a NaN/inf coordinate in a shared run (it cannot
+    be mapped to lanes, so to a probe) makes each probe run again alone, to find whose it was."""
+    outs = run_probes(target, probes, mode, quads)
+    if len(probes) > 1 and outs[0].narrow_nonfinite:
+        return [run_probes(target, [p], mode, quads)[0] for p in probes]
+    return outs
+
+
 def grouped_runs(probes: Sequence[Probe]) -> list[list[Probe]]:
-    """Probes with the same uniform overrides, in first-seen order (one interpreter run each)."""
+    """Valid probes with the same uniform overrides share an interpreter run, in first-seen
+    order; an invalid probe runs alone, so a non-finite coordinate in a narrowed fetch (which
+    cannot be mapped to lanes) is still its own."""
     groups: dict[tuple, list[Probe]] = {}
     for p in probes:
-        groups.setdefault(p.uniforms, []).append(p)
+        groups.setdefault((p.uniforms, p.valid or p.label), []).append(p)
     return list(groups.values())
 
 
@@ -371,8 +403,31 @@ class CaseResult:
     limit_lanes: int  # lanes that hit a ps_3_0 loop / executed limit
     max_offset: float | None  # max |shading uv - texCoord| at fp64, uv units
     uv_error_texels: float | None  # max |shading uv(mode) - shading uv(fp64)|, colorMap texels
+    nan_coord_lanes: int = 0  # lanes whose texture coordinate was NaN in some fetch (read "coordinate 0")
+    inf_coord_lanes: int = 0  # ... ±inf (clamped to ±2^24 texels)
+    narrow_nonfinite: int = 0  # narrowed fetches of the probe's run with a non-finite coordinate
+    reference_coord_lanes: int = 0  # lanes with a NaN/inf coordinate at fp64 (_lanes_seen)
     failure_mode: str = ""
     explanation: str = ""
+
+    @property
+    def coord_lanes(self) -> int:
+        """Lanes with a NaN/inf texture coordinate in this mode (_lanes_seen)."""
+        return _lanes_seen(self.nan_coord_lanes + self.inf_coord_lanes, self.narrow_nonfinite)
+
+    @property
+    def nonfinite_coords(self) -> bool:
+        """A NaN/inf reached a texture coordinate in this mode (the sampler hides it from the output)."""
+        return bool(self.nan_coord_lanes or self.inf_coord_lanes or self.narrow_nonfinite)
+
+    @property
+    def anomalous(self) -> bool:
+        """A NaN/inf anywhere the suite looks: the output or a texture coordinate."""
+        return bool(self.nonfinite or self.nonfinite_coords)
+
+    @property
+    def reference_anomalous(self) -> bool:
+        return bool(self.reference_nonfinite or self.reference_coord_lanes)
 
     def to_json(self) -> dict:
         return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in asdict(self).items()}
@@ -405,7 +460,15 @@ def measure(target: Target, probe: Probe, mode: str, out: Outputs, ref: Outputs)
         over_1_255=float(np.mean(errors > ONE_STEP)) if errors.size else 0.0,
         nonfinite=int(bad.sum()), reference_nonfinite=int(ref_bad.sum()),
         limit_lanes=int(np.count_nonzero(out.limit_hit)),
-        max_offset=offset, uv_error_texels=uv_error)
+        max_offset=offset, uv_error_texels=uv_error,
+        nan_coord_lanes=int(out.nan_coord.sum()), inf_coord_lanes=int((out.inf_coord & ~out.nan_coord).sum()),
+        narrow_nonfinite=out.narrow_nonfinite,
+        reference_coord_lanes=_lanes_seen(int((ref.nan_coord | ref.inf_coord).sum()), ref.narrow_nonfinite))
+
+
+def _lanes_seen(lanes: int, narrowed: int) -> int:
+    """Lanes with a NaN/inf coordinate; at least 1 when only a narrowed fetch (no lanes known) saw one."""
+    return max(lanes, 1) if narrowed else lanes
 
 
 def _finite_max(values: np.ndarray) -> float:
@@ -421,9 +484,9 @@ def stress_target(target: Target, families: Sequence[str], modes: Sequence[str],
         if not target.shipped and family not in ("view", "bump"):
             continue  # the plain-parallax variant is only the comparison for the offset
         for group in grouped_runs(probes):
-            reference = run_probes(target, group, REFERENCE, quads)
+            reference = run_attributed(target, group, REFERENCE, quads)
             for mode in (REFERENCE, *modes):
-                outs = reference if mode == REFERENCE else run_probes(target, group, mode, quads)
+                outs = reference if mode == REFERENCE else run_attributed(target, group, mode, quads)
                 for probe, out, ref in zip(group, outs, reference):
                     case = measure(target, probe, mode, out, ref)
                     case.failure_mode, case.explanation = diagnose(target, probe, case)
@@ -452,12 +515,14 @@ def diagnose(target: Target, probe: Probe, case: CaseResult) -> tuple[str, str]:
     bad_uniforms = [(k, v) for k, v in probe.uniforms if not np.isfinite(np.asarray(v, float)).all()]
     if case.nonfinite or case.reference_nonfinite:
         return _nonfinite_cause(target, probe, case, bad_uniforms)
+    if case.anomalous or case.reference_anomalous:
+        return _absorbed_by_sampler(target, probe, case, bad_uniforms)
     if bad_uniforms:
         names = ", ".join(k for k, _ in bad_uniforms)
         return "non-finite uniform absorbed", f"{names} does not reach the output (max / select / saturate drop it)"
     if case.limit_lanes:
         return "loop limit", f"{case.limit_lanes} lanes hit the ps_3_0 limit of 255 iterations; the march stops there"
-    for rule in (_uv_rule, _view_rule, _bump_rule, _lod_rule, _length_rule, _degenerate_rule):
+    for rule in (_uv_rule, _view_rule, _bump_rule, _lod_rule, _length_rule, _degenerate_rule, _invalid_rule):
         found = rule(target, probe, case)
         if found:
             return found
@@ -467,33 +532,56 @@ def diagnose(target: Target, probe: Probe, case: CaseResult) -> tuple[str, str]:
     return "stable", "within the mode's documented bound"
 
 
+def _absorbed_by_sampler(target, probe, case, bad_uniforms) -> tuple[str, str]:
+    """A NaN/inf reached a texture coordinate (in this mode or at fp64) but not the output: the
+    sampler read a defined texel, as hardware does (NaN: where coordinate 0 lands; ±inf: clamped
+    to ±2^24 texels, one texel with weight 0)."""
+    if not case.nonfinite_coords:  # only fp64 saw one: this mode's rounding kept it finite
+        cause, why = _nonfinite_cause(target, probe, case, bad_uniforms)
+        return f"{cause} at fp64 only", f"{case.mode} stays finite; at fp64: {why}"
+    seen = (f"{case.nan_coord_lanes} lanes NaN, {case.inf_coord_lanes} lanes ±inf"
+            + (f", {case.narrow_nonfinite} narrowed fetches" if case.narrow_nonfinite else ""))
+    if bad_uniforms:
+        names = ", ".join(f"{k}={v}" for k, v in bad_uniforms)
+        return "non-finite uniform absorbed by the sampler", (f"{names} makes the texture coordinate "
+                                                              f"non-finite ({seen}); the output stays finite")
+    cause, why = _nonfinite_cause(target, probe, case, bad_uniforms)
+    if case.nan_coord_lanes or not case.inf_coord_lanes:
+        return f"{cause}: NaN coordinate read texel 0 (hardware-like)", f"{why}; {seen}"
+    return f"{cause}: inf coordinate clamped to 2^24 texels (hardware-like)", f"{why}; {seen}"
+
+
 def _nonfinite_cause(target, probe, case, bad_uniforms) -> tuple[str, str]:
-    where = "also at fp64" if case.reference_nonfinite else f"only at {case.mode}"
+    """What made a NaN/inf, in the output or (through _absorbed_by_sampler) in a coordinate."""
+    where = "also at fp64" if case.reference_anomalous else f"only at {case.mode}"
     if bad_uniforms:
         names = ", ".join(f"{k}={v}" for k, v in bad_uniforms)
         return "non-finite uniform propagates", f"{names} reaches the output ({where})"
     if probe.family == "view" and probe.n_dot_v <= 0:
         return "division by N·V", f"N·V = {probe.n_dot_v:g}: the offset V.xy / V.z is infinite or flips ({where})"
-    if probe.eye == (0.0, 0.0, 0.0) or (probe.x and probe.x < 1e-20 and case.reference_nonfinite):
+    if probe.family == "light" and probe.x <= 0:
+        return "division by L.z", (f"L.z = {probe.x:g}: the shadow march's step L.xy / L.z is infinite "
+                                   f"({where})")
+    if probe.eye == (0.0, 0.0, 0.0) or (probe.x and probe.x < 1e-20 and case.reference_anomalous):
         return "normalize of a zero vector", ("D3D nrm gives 0 (GLSL: NaN); then V.z = 0 and the / V.z offset "
                                               f"is 0/0 ({where})")
     eye_length = probe.eye_length if probe.eye is None else float(np.linalg.norm(probe.eye))
-    if case.mode == "fp16" and eye_length > FP16_MAX / 2 and not case.reference_nonfinite:
+    if case.mode == "fp16" and eye_length > FP16_MAX / 2 and not case.reference_anomalous:
         return "fp16 input overflow", (f"|tsE| = {eye_length:.3g}: a component over 65504 is inf in an fp16 "
                                        "register; normalize(inf) is NaN")
-    if eye_length ** 2 > 3.4e38 and not case.reference_nonfinite:
+    if eye_length ** 2 > 3.4e38 and not case.reference_anomalous:
         return "normalize overflow", (f"dot(tsE, tsE) = {eye_length ** 2:.3g} overflows float32 inside nrm: "
                                       "rsq(inf) = 0 gives V = 0, then 0 / V.z")
-    if case.mode in ("fp24", "fp16") and 0 < eye_length < 1e-18 and not case.reference_nonfinite:
+    if case.mode in ("fp24", "fp16") and 0 < eye_length < 1e-18 and not case.reference_anomalous:
         return "denormal flushed to zero", (f"|tsE| = {eye_length:.3g} is below {case.mode}'s smallest value: the "
                                             "register holds 0, normalize(0) = 0, then 0 / V.z")
     zero_steps = [k for k, v in probe.uniforms if k.endswith("Samples") and v == 0]
     if zero_steps:
         return "zero step count", (f"{', '.join(zero_steps)} = 0: stepHeight = 1/0 = inf and the hit uv "
                                    f"uv + delta·(1 - t) is inf ({where})")
-    if case.mode == "fp16" and not case.reference_nonfinite:
+    if case.mode == "fp16" and not case.reference_anomalous:
         return "fp16 overflow", "an intermediate (offset / step / map size) exceeds 65504 and becomes inf"
-    return "non-finite result", f"{case.nonfinite or case.reference_nonfinite} lanes ({where})"
+    return "non-finite result", f"{case.nonfinite or case.coord_lanes} lanes ({where})"
 
 
 def _uv_rule(target, probe, case):
@@ -576,6 +664,19 @@ def _degenerate_rule(target, probe, case):
     return "degenerate vector normalised", "nrm's factor is clamped to FLT_MAX: a short V, finite output"
 
 
+def _invalid_rule(target, probe, case):
+    """An invalid input (a view, light or uniform a real scene cannot give) whose output and
+    texture coordinates all stayed finite: still reported, never 'stable'."""
+    if probe.valid:
+        return None
+    nv = probe.n_dot_v
+    if probe.family == "view" and nv < 0 and target.technique in ("march", "relief", "pom", "plain_parallax"):
+        return "view from below: the ray runs the wrong way", (f"N·V = {nv:g}: V.xy / V.z flips the offset "
+                                                               f"(steep parallax: {march_steps(nv):g} steps); finite")
+    ties = f"; {case.over_1_255:.1%} of lanes over 1/255" if case.over_1_255 else ""
+    return "invalid input, finite output", f"{probe.label}: no NaN/Inf in the output or any texture coordinate{ties}"
+
+
 # ================================================================ documented bounds
 # Per mode, over the *valid* view probes N·V >= 0.01 of the shipped shaders (docs/stability.md).
 # straight: shaders without a march (normal map, both offset-limited parallax shaders);
@@ -595,8 +696,9 @@ def bound_violations(results: Iterable[CaseResult]) -> list[str]:
     for r in results:
         if not r.shipped or not r.valid:
             continue
-        if r.nonfinite and (r.mode != "fp16" or _fp16_safe(r)):
-            problems.append(f"{r.shader} {r.mode} {r.case}: {r.nonfinite} NaN/Inf lanes for a valid input")
+        if r.anomalous and (r.mode != "fp16" or _fp16_safe(r)):
+            problems.append(f"{r.shader} {r.mode} {r.case}: {r.nonfinite} NaN/Inf output lanes, "
+                            f"{r.coord_lanes} NaN/Inf texture-coordinate lanes for a valid input")
         if r.family == "view" and r.x >= 0.01 and not r.boundary and r.mode in BOUNDS:
             problems.extend(_precision_problems(r))
     return problems
@@ -642,25 +744,31 @@ def case_rows(results: Sequence[CaseResult], show_stable: bool = False) -> list[
         by_case.setdefault((r.shader, r.family, r.case), {})[r.mode] = r
     rows = []
     for (shader, family, case), modes in by_case.items():
-        named = [(m, r) for m, r in modes.items() if r.failure_mode != "stable" or r.nonfinite]
+        named = [(m, r) for m, r in modes.items() if r.failure_mode != "stable" or r.anomalous]
         if not named and not show_stable:
             continue
         ref = modes.get(REFERENCE)
         errors = [_cell(modes[m].max_error) if m in modes else "-" for m in MODES]
         nans = "/".join(str(modes[m].nonfinite) if m in modes else "-" for m in (REFERENCE, *MODES))
+        coords = "/".join(_coord_cell(modes[m]) if m in modes else "-" for m in (REFERENCE, *MODES))
         offset = _cell(ref.max_offset) if ref is not None else "-"
         failures: dict[str, list[CaseResult]] = {}
         for m, r in named or list(modes.items())[:1]:
             failures.setdefault(r.failure_mode, []).append(r)
         names = "; ".join(f"{name} [{','.join(r.mode for r in rs)}]" for name, rs in failures.items())
         worst = list(failures.values())[-1][-1]
-        rows.append([shader, family, case, *errors, nans, offset, names, worst.explanation])
+        rows.append([shader, family, case, *errors, nans, coords, offset, names, worst.explanation])
     return rows
 
 
-TABLE_HEADER = ("shader", "family", "case", *(f"err {m}" for m in MODES),
-                f"NaN {'/'.join(m[2:] for m in (REFERENCE, *MODES))}", "offset uv", "failure mode [modes]",
-                "explanation (last mode)")
+_MODE_DIGITS = '/'.join(m[2:] for m in (REFERENCE, *MODES))
+TABLE_HEADER = ("shader", "family", "case", *(f"err {m}" for m in MODES), f"NaN out {_MODE_DIGITS}",
+                f"NaN/inf uv {_MODE_DIGITS}", "offset uv", "failure mode [modes]", "explanation (last mode)")
+
+
+def _coord_cell(r: CaseResult) -> str:
+    """Lanes with a NaN/inf texture coordinate; '+' marks one seen only in a narrowed fetch."""
+    return f"{r.coord_lanes}+" if r.narrow_nonfinite else str(r.coord_lanes)
 
 
 def _cell(value) -> str:
@@ -692,17 +800,18 @@ def print_table(results: Sequence[CaseResult], stream=None, show_stable: bool = 
 
 
 def summary(results: Sequence[CaseResult]) -> dict:
-    """Per shader and mode over the valid view probes: max error, worst share over 1/255, NaN lanes."""
+    """Per shader and mode: over the valid view probes max error and worst share over 1/255; over
+    all probes, valid and not, the lanes with a NaN/Inf output and with a NaN/Inf texture coordinate."""
     out: dict[str, dict] = {}
     for r in results:
         if r.mode == REFERENCE:
             continue
-        s = out.setdefault(r.shader, {}).setdefault(r.mode, {"view_max_error": 0.0, "view_over_1_255": 0.0,
-                                                            "valid_nonfinite": 0, "invalid_nonfinite": 0})
-        if r.valid:
-            s["valid_nonfinite"] += r.nonfinite
-        else:
-            s["invalid_nonfinite"] += r.nonfinite
+        s = out.setdefault(r.shader, {}).setdefault(r.mode, {
+            "view_max_error": 0.0, "view_over_1_255": 0.0, "valid_nonfinite": 0, "invalid_nonfinite": 0,
+            "valid_nonfinite_coords": 0, "invalid_nonfinite_coords": 0})
+        kind = "valid" if r.valid else "invalid"
+        s[f"{kind}_nonfinite"] += r.nonfinite
+        s[f"{kind}_nonfinite_coords"] += r.coord_lanes
         if r.family == "view" and r.valid:
             s["view_max_error"] = max(s["view_max_error"], r.max_error)
             s["view_over_1_255"] = max(s["view_over_1_255"], r.over_1_255)

@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
 import pytest
 
 from smcheck import stress
@@ -46,10 +47,19 @@ def test_no_nan_or_inf_for_any_valid_view(view_results):
 
 
 def test_invalid_views_are_reported_not_hidden(view_results):
-    """N·V = 0 divides by zero in the marches: the suite must see the NaN, not crash on it."""
+    """N·V = 0 divides by zero in the marches. The sampler reads a defined texel for the infinite
+    uv, so the colour is finite: the suite must still see the inf in the texture coordinates."""
     tangent = [r for r in view_results if r.shader == "ps30/steep_parallax" and r.case.startswith("N·V=0 ")]
-    assert tangent and all(r.reference_nonfinite == r.lanes for r in tangent)
-    assert {r.failure_mode for r in tangent} == {"division by N·V"}
+    assert {r.mode for r in tangent} == {stress.REFERENCE, *stress.MODES}
+    assert all(r.inf_coord_lanes == r.lanes and r.reference_coord_lanes == r.lanes for r in tangent)
+    assert {r.failure_mode for r in tangent} == {"division by N·V: inf coordinate clamped to 2^24 texels (hardware-like)"}
+    rows = stress.case_rows(tangent)  # listed without --all
+    assert len(rows) == 1 and rows[0][stress.TABLE_HEADER.index("NaN/inf uv 64/32/24/16")] == "64/64/64/64"
+    # every invalid view is named, none passes as 'stable'; offset limiting has no division
+    invalid = [r for r in view_results if not r.valid]
+    assert invalid and all(r.failure_mode != "stable" for r in invalid)
+    welsh = [r for r in view_results if r.shader == "ps20/parallax_offset_limit" and r.case.startswith("N·V=0 ")]
+    assert all(not r.anomalous and r.failure_mode == "invalid input, finite output" for r in welsh)
 
 
 def test_offset_limiting_is_bounded_while_plain_parallax_grows(view_results, targets):
@@ -80,6 +90,28 @@ def test_the_modes_really_round(view_results):
     assert worst["fp16"] > worst["fp24"] > worst["fp32"] > 0
 
 
+def test_recording_texture_sees_what_the_sampler_hides(targets):
+    """A NaN / inf coordinate reads a finite texel; the recorder still marks its lane, and a
+    narrowed fetch (fewer lanes than the run) is counted."""
+    texture = targets["ps20/normal_map"].textures["colorMap"]
+    recorder = stress.RecordingTexture(texture, 4)
+    coords = np.array([[0.5, np.nan, np.inf, 0.25], [0.5, 0.5, 0.5, 0.25]], np.float32)
+    texels = recorder.sample(coords, lod=np.zeros(4, np.float32))
+    assert np.isfinite(texels).all()
+    assert recorder.nan_lanes.tolist() == [False, True, False, False]
+    assert recorder.inf_lanes.tolist() == [False, False, True, False]
+    recorder.sample(coords[:, :2], lod=np.zeros(2, np.float32))
+    recorder.sample(coords[:, :1], lod=np.zeros(1, np.float32))
+    assert recorder.narrow_nonfinite == 1
+
+
+def test_invalid_probes_run_alone():
+    probes = stress.probes_for("view", ())
+    groups = stress.grouped_runs(probes)
+    assert all(len(g) == 1 for g in groups if not g[0].valid)
+    assert sum(len(g) for g in groups) == len(probes) and max(len(g) for g in groups) > 1
+
+
 def test_bound_checker_flags_a_nan_and_a_large_error():
     base = dict(shader="ps20/normal_map", shipped=True, family="view", case="N·V=0.5", x=0.5, valid=True,
                 mode="fp32", lanes=16, boundary=False, max_error=0.0, p99_error=0.0, over_1_255=0.0,
@@ -87,6 +119,9 @@ def test_bound_checker_flags_a_nan_and_a_large_error():
     assert stress.bound_violations([stress.CaseResult(**base)]) == []
     assert len(stress.bound_violations([stress.CaseResult(**{**base, "nonfinite": 3})])) == 1
     assert len(stress.bound_violations([stress.CaseResult(**{**base, "max_error": 0.1})])) == 1
+    # a NaN the sampler absorbed is still a defect for a valid input
+    assert len(stress.bound_violations([stress.CaseResult(**{**base, "nan_coord_lanes": 2})])) == 1
+    assert len(stress.bound_violations([stress.CaseResult(**{**base, "narrow_nonfinite": 1})])) == 1
 
 
 def test_fp16_uv_quantisation_is_named(view_results):
@@ -107,21 +142,28 @@ def test_steep_parallax_undersampling_at_grazing_is_named(view_results):
 def test_nan_and_inf_uniforms_are_reported_not_a_crash(targets):
     results = stress.stress_target(targets["ps30/steep_parallax"], ("uniform",), ("fp32",), QUADS)
     by_case = {(r.case, r.mode): r for r in results}
-    nan_bump = by_case[("bumpScale=NaN", "fp32")]
-    assert nan_bump.nonfinite == nan_bump.lanes and nan_bump.failure_mode == "non-finite uniform propagates"
+    nan_bump = by_case[("bumpScale=NaN", "fp32")]  # NaN uv: the sampler reads where coordinate 0 lands
+    assert nan_bump.nonfinite == 0 and nan_bump.nan_coord_lanes == nan_bump.lanes
+    assert nan_bump.failure_mode == "non-finite uniform absorbed by the sampler"
+    ambient = by_case[("ambient=NaN", "fp32")]  # no texture between it and the colour
+    assert ambient.nonfinite == ambient.lanes and ambient.failure_mode == "non-finite uniform propagates"
     size = by_case[("normalBumpMapSize=+Inf", "fp32")]  # log2(inf) -> LOD clamps to the last level
-    assert size.nonfinite == 0 and size.failure_mode == "non-finite uniform absorbed"
+    assert size.nonfinite == 0 and not size.nonfinite_coords and size.failure_mode == "non-finite uniform absorbed"
     assert all(not r.valid for r in results)
+    assert all(r.failure_mode != "stable" for r in results if "Inf" in r.case or "NaN" in r.case)
+    assert stress.summary(results)["ps30/steep_parallax"]["fp32"]["invalid_nonfinite_coords"] >= 3 * nan_bump.lanes
 
 
 def test_zero_vectors_follow_d3d_nrm(targets):
-    """D3D nrm(0) = 0: a zero light leaves only ambient (finite); a zero eye vector then divides 0 / 0."""
+    """D3D nrm(0) = 0: a zero light leaves only ambient (finite); a zero eye vector then divides 0 / 0
+    into the march's uv, which the sampler reads as coordinate 0."""
     lit = stress.stress_target(targets["ps20/normal_map"], ("degenerate",), ("fp32",), QUADS)
     zero_light = [r for r in lit if r.case == "zero light (tsL=0)"]
     assert all(r.nonfinite == 0 for r in zero_light)
     marched = stress.stress_target(targets["ps30/steep_parallax"], ("degenerate",), (), QUADS)
     zero_eye = [r for r in marched if r.case.startswith("eye at the surface point")]
-    assert zero_eye[0].reference_nonfinite and zero_eye[0].failure_mode == "normalize of a zero vector"
+    assert zero_eye[0].mode == stress.REFERENCE and zero_eye[0].nan_coord_lanes == zero_eye[0].lanes
+    assert zero_eye[0].failure_mode == "normalize of a zero vector: NaN coordinate read texel 0 (hardware-like)"
 
 
 def _cli(argv):
