@@ -142,11 +142,27 @@ def _compile_and_count(frontend, result: BudgetResult, constants: dict | None = 
         result.diagnostics.extend(d for d in frontend.sink.items if d not in result.diagnostics)
     if any(d.severity == "error" for d in result.diagnostics):
         return result, None
-    return check_program(program, result.profile, result), program
+    return check_program(program, result.profile, result, where=_main_span(frontend.unit)), program
 
 
-def check_program(program, profile: str, result: BudgetResult | None = None) -> BudgetResult:
-    """Count an already lowered ``ir.Program``; ``result`` carries the file's diagnostics so far."""
+def _main_span(unit) -> Span | None:
+    """Where a whole-shader limit is reported: the name of ``main`` (as compilers point at the
+    function whose frame or body is too large)."""
+    from .glsl_ast import FunctionDecl
+
+    for decl in unit.decls if unit is not None else ():
+        if isinstance(decl, FunctionDecl) and decl.name == "main" and decl.body is not None:
+            return decl.name_span or decl.span
+    return None
+
+
+def check_program(program, profile: str, result: BudgetResult | None = None,
+                  where: Span | None = None) -> BudgetResult:
+    """Count an already lowered ``ir.Program``; ``result`` carries the file's diagnostics so far.
+
+    ``where`` locates the limits of the whole shader (slot totals, temps), which have no line
+    of their own; limits with a source line (a dependent read, a feature) keep theirs.
+    """
     if result is None:
         result = BudgetResult(program.file, profile, "option")
     try:
@@ -156,7 +172,8 @@ def check_program(program, profile: str, result: BudgetResult | None = None) -> 
         return result
     result.violations = fits(result.counts, profile)
     result.diagnostics.extend(
-        Diagnostic("error", v.span, v.message, code=f"E-budget-{v.key.replace('_', '-')}") for v in result.violations
+        Diagnostic("error", v.span or where, v.message, code=f"E-budget-{v.key.replace('_', '-')}")
+        for v in result.violations
     )
     return result
 
