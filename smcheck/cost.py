@@ -12,7 +12,8 @@ What a compiler does that the IR does not show, and the counter therefore adds (
 * ``If`` / ``Loop`` / ``Break`` are charged as if/else/endif, loop/endloop, break or break_comp;
   a compare that only feeds a branch folds into if_comp / break_comp where the profile allows;
 * a source the back end must ``mov`` (an output, store or ``vec`` of an input, uniform, literal
-  or local; a texldb / texldl bias moved into .w) costs one ``copy``;
+  or local; a ``vec`` piece another instruction still reads; a ``lrp`` into an output register;
+  a texldb / texldl bias moved into .w) costs one ``copy``;
 * without the ``_abs`` source modifier (ps_2_x) every distinct ``|x|`` costs one ``abs``.
 
     >>> from smcheck import ir
@@ -35,12 +36,11 @@ from typing import Iterable
 from . import ir
 from .diagnostics import SmcheckError, Span
 from .profiles import Cost, Profile, get_profile
-from .ops import OPS
-from .regalloc import TEXTURE_OPS, allocate
+from .ops import COMPARE_OPS, OPS, TEXTURE_OPS
+from .regalloc import allocate
 
 TEXTURE_READS = TEXTURE_OPS | {"texkill"}  # the ops D3D's dependent-read rule applies to
 GRADIENT_OPS = frozenset({"dsx", "dsy", "texldd"})
-COMPARE_OPS = frozenset({"slt", "sge", "seq", "sne"})
 PACKED_LOD_OPS = frozenset({"texldb", "texldl"})  # bias / lod travels in coordinate .w
 COPY_FREE_PRODUCERS = frozenset({"input", "uniform", "load"})  # results a mov must copy
 PLUMBING_OPS = frozenset({"input", "uniform", "load", "store", "output", "vec"})
@@ -112,7 +112,8 @@ def count(program: ir.Program, profile: Profile | str) -> Counts:
     """Count ``program`` against ``profile`` (a :class:`Profile` or a profile name)."""
     if isinstance(profile, str):
         profile = get_profile(profile)
-    slots = _SlotCounter(program, profile)
+    producers = producer_map(program.body)
+    slots = _SlotCounter(program, profile, producers)
     static = slots.block(program.body, depth=0, loop_depth=0, top=True)
     counts = Counts(profile.name, arithmetic=static.alu, texture=static.tex)
     counts.line_slots = slots.line_slots
@@ -121,7 +122,7 @@ def count(program: ir.Program, profile: Profile | str) -> Counts:
     counts.executed_max = slots.executed(program.body)
     counts.temps = allocate(program, profile.limits.texture_write_full).registers
     _count_registers(program, profile, counts, slots.used_ops)
-    counts.dependent_reads = dependent_reads(program, profile)
+    counts.dependent_reads = dependent_reads(program, profile, producers)
     counts.dependent_order = max((r.order for r in counts.dependent_reads), default=0)
     return counts
 
@@ -168,17 +169,21 @@ class _Slots:
 class _SlotCounter:
     """Walks the structured IR once for static slots; ``executed`` re-walks for the worst case."""
 
-    def __init__(self, program: ir.Program, profile: Profile):
+    def __init__(self, program: ir.Program, profile: Profile, producers: dict[ir.Value, ir.Inst]):
         self.profile = profile
-        self.producers = {i.result: i for i in ir.instructions(program.body) if i.result is not None}
+        self.producers = producers
         self.branch_only = _branch_only_compares(program.body) if profile.rules.compare_folds_into_branch else set()
         has_loops = profile.limits.loops
-        self.hardware_counted = hardware_counter_items(program.body) if has_loops else set()
-        self.float_counted = float_counter_loops(program.body) if has_loops else {}
+        self.hardware_counted = hardware_counter_items(program.body, producers) if has_loops else set()
+        self.float_counted = float_counter_loops(program.body, producers) if has_loops else {}
         self.split_breaks = {b for breaks in self.float_counted.values() for b in breaks}
-        self.producer_of = _producers(program.body)
+        self.reads = _read_counts(program.body)
+        self.output_free = profile.cost("output").slots == 0
+        self.to_output = {i.args[0].ref for i in ir.instructions(program.body) if i.op == "output" and i.args}
         self.abs_paid: set[int] = set()
         self.indexes_paid: set[int] = set()
+        self.select_chains: dict[tuple[int, int], int] = {}  # (id(index), length) -> components selected
+        self.const_tables = _constant_tables(program.body)
         self.program_uniforms = program.uniforms
         self.used_ops: set[str] = set()
         self.line_slots: dict[tuple[str, int], int] = {}
@@ -258,7 +263,7 @@ class _SlotCounter:
         self.max_depth = max(self.max_depth, depth + 1)
         self.max_loop_depth = max(self.max_loop_depth, loop_depth + 1)
         head, tail = self.profile.cost("loop"), self.profile.cost("endloop")
-        entry, per_trip = _carried_copies(node, self.producer_of) if self.profile.limits.loops else (0, 0)
+        entry, per_trip = _carried_copies(node, self.producers) if self.profile.limits.loops else (0, 0)
         if id(node) in self.float_counted:
             per_trip += 1  # the bound is moved into a temp for break_ge on every trip
         copy = self.profile.cost("copy")
@@ -315,12 +320,66 @@ class _SlotCounter:
         """The movs the back end adds to bring sources where the instruction needs them."""
         if inst.op in PACKED_LOD_OPS and len(inst.args) > 1:
             return 1
+        if inst.op == "store" and inst.attrs.get("local") in self.const_tables:
+            return 0  # the table lives in def registers that its select chain reads
         if inst.op in ("output", "store") and self.profile.cost(inst.op).slots == 0 and inst.args:
-            return 0 if self._computed(inst.args[0]) else 1
+            if not self._computed(inst.args[0]):
+                return 1
+            return 1 if inst.op == "output" and self._lrp_result(inst.args[0].ref) else 0
         if inst.op == "vec":
-            groups = {("const" if isinstance(a.ref, ir.Const) else id(a.ref)) for a in inst.args if not self._computed(a)}
-            return len(groups)
+            return self._vec_copies(inst)
         return 0
+
+    def _vec_copies(self, inst: ir.Inst) -> int:
+        """The movs that gather a ``vec``'s pieces into one register.
+
+        A piece computed by an instruction whose result only this vec reads is written in place,
+        through a write mask (``dp2add r0.x`` / ``dp2add r0.y``).  Any other piece is moved in:
+        one ``mov`` per distinct input, uniform, load or still-needed result (``mov r2.w, r0.w``
+        of a texel whose .xyz a lrp reads, es100_fog), and one for all the literals, which share a
+        ``def`` register.  Where the vec goes straight to an output register (ps_3_0, no ``mov
+        oC#``), each piece is written there: a ``lrp`` piece costs one more (see ``_lrp_result``).
+        """
+        groups = set()
+        in_place = []
+        shared = []
+        for src in inst.args:
+            if isinstance(src.ref, ir.Const):
+                groups.add("const")
+            elif not self._computed(src):
+                groups.add(id(src.ref))
+            elif self._read_only_by(src.ref, inst):
+                in_place.append(src.ref)
+            else:
+                shared.append(src.ref)
+        for value in dict.fromkeys(shared):
+            if not self._overwritten_by(value, inst, in_place):
+                groups.add(id(value))
+        into_output = self.output_free and inst.result in self.to_output and self.reads.get(inst.result) == 1
+        lrps = {id(v) for v in in_place if self._lrp_result(v)} if into_output else set()
+        return len(groups) + len(lrps)
+
+    def _overwritten_by(self, value: ir.Value, vec: ir.Inst, in_place: list[ir.Value]) -> bool:
+        """True when one other piece's instruction is ``value``'s only other reader, so it can
+        write its result over it and leave the vec's components of it where they are: ``mul
+        r1.xyz, r0, r1`` keeps the texel's .w in r1 (ps20/normal_map).  Two readers would clobber
+        each other's source (v110_matrix_ops: ``dp2add r0.x`` / ``dp2add r0.y`` of r1.xy, then
+        ``mov r0.z, r1.z``), and a ``lrp`` does not overwrite a source (es100_fog: ``lrp r2.xyz,
+        r1.x, r0, c1`` then ``mov r2.w, r0.w``)."""
+        readers = [p for p in (self.producers[v] for v in in_place) if any(a.ref is value for a in p.args)]
+        if len(readers) != 1 or readers[0].op == "lrp":
+            return False
+        reads = sum(1 for a in readers[0].args if a.ref is value) + sum(1 for a in vec.args if a.ref is value)
+        return self.reads.get(value, 0) == reads
+
+    def _read_only_by(self, value: ir.Value, inst: ir.Inst) -> bool:
+        return self.reads.get(value, 0) == sum(1 for a in inst.args if a.ref is value)
+
+    def _lrp_result(self, value) -> bool:
+        """fxc writes no ``lrp`` to an output register: ``lrp`` into oC# becomes ``add`` + ``mad``
+        (es100_fog and v110_cube_reflection, ps_3_0), one slot more than the lrp."""
+        producer = self.producers.get(value)
+        return producer is not None and producer.op == "lrp"
 
     def _dynamic_index_selects(self, inst: ir.Inst) -> int:
         """Slots of an array element read at an index known only at run time (a loop counter).
@@ -328,7 +387,9 @@ class _SlotCounter:
         Neither temps nor (through the GLSL-to-HLSL path) these arrays are addressed relatively:
         fxc compares the index with every position and selects (``v120_uniform_loop``,
         ``v330_pom_soft_shadow``): one ``add`` per 4 positions and a ``mov`` per distinct index,
-        then one ``cmp`` per element.
+        then one ``cmp`` per element.  Arrays of one length read at the same index share that
+        chain while their elements fit one register: ``cmp r3.yz, -r5_abs.x, c12, c12.xzww``
+        selects SHADOW_FRACTIONS[k] and SHADOW_WEIGHTS[k] at once (v330_pom_soft_shadow).
         """
         if inst.op == "load" and len(inst.args) == 1 and isinstance(inst.attrs.get("local"), ir.Local):
             length = inst.attrs["local"].array or 1
@@ -340,6 +401,13 @@ class _SlotCounter:
         index = inst.args[0]
         if isinstance(index.ref, ir.Const) or length <= 1:
             return 0
+        chain = (id(index.ref), length)
+        width = inst.result.width if inst.result is not None else 4
+        selected = self.select_chains.get(chain)
+        if selected is not None and selected + width <= 4:
+            self.select_chains[chain] = selected + width
+            return 0
+        self.select_chains[chain] = width
         selects = length
         if id(index.ref) not in self.indexes_paid:
             self.indexes_paid.add(id(index.ref))
@@ -385,7 +453,7 @@ class _SlotCounter:
             self.line_slots[key] = self.line_slots.get(key, 0) + slots.total
 
 
-def hardware_counter_items(body: ir.Block) -> set[int]:
+def hardware_counter_items(body: ir.Block, producers: dict[ir.Value, ir.Inst] | None = None) -> set[int]:
     """ids of the counter bookkeeping that ``rep i#`` / ``loop aL, i#`` does in hardware.
 
     A ps_3_0 ``for (int i = 0; i < N; ++i)`` with N a literal or a uniform starts with
@@ -394,10 +462,11 @@ def hardware_counter_items(body: ir.Block) -> set[int]:
     such loop in tests/golden/refcompile), so the exit test costs nothing.  The step is free too
     unless the body reads ``i`` itself (then fxc keeps a float copy and adds to it).  A bound
     computed at run time has no integer register: see :func:`float_counter_loops`.
+    ``producers`` (:func:`producer_map` of ``body``) is built when not given.
     """
-    producers = _producers(body)
+    producers = producer_map(body) if producers is None else producers
     free: set[int] = set()
-    for block in _blocks(body):
+    for block in ir.blocks(body):
         for n, item in enumerate(block.items):
             if isinstance(item, ir.Loop):
                 counted = _counter_items(item, producers)
@@ -407,7 +476,7 @@ def hardware_counter_items(body: ir.Block) -> set[int]:
     return free
 
 
-def float_counter_loops(body: ir.Block) -> dict[int, set[int]]:
+def float_counter_loops(body: ir.Block, producers: dict[ir.Value, ir.Inst] | None = None) -> dict[int, set[int]]:
     """id(Loop) -> ids of its other conditional breaks, for counters whose bound is computed.
 
     ``for (int i = 0; i < n; ++i)`` with ``n = int(mix(...))`` has no integer register to count
@@ -417,7 +486,7 @@ def float_counter_loops(body: ir.Block) -> dict[int, set[int]]:
     v130_steep_textureLod).  The IR's own counter code already costs what fxc pays, except the
     bound's ``mov`` (charged by the loop) and the split breaks (charged by their If).
     """
-    producers = _producers(body)
+    producers = producer_map(body) if producers is None else producers
     loops: dict[int, set[int]] = {}
     for item in ir.walk(body):
         if not (isinstance(item, ir.Loop) and _counter_pattern(item)) or _counter_items(item, producers):
@@ -430,7 +499,7 @@ def float_counter_loops(body: ir.Block) -> dict[int, set[int]]:
     return loops
 
 
-def _carried_copies(loop: ir.Loop, producers: dict[int, ir.Inst]) -> tuple[int, int]:
+def _carried_copies(loop: ir.Loop, producers: dict[ir.Value, ir.Inst]) -> tuple[int, int]:
     """``(before the loop, per trip)`` movs fxc adds for values carried from trip to trip.
 
     fxc's loops come from SSA (spirv-cross), so a carried value is a phi, and fxc resolves the
@@ -445,7 +514,7 @@ def _carried_copies(loop: ir.Loop, producers: dict[int, ir.Inst]) -> tuple[int, 
     entry = per_trip = 0
     stores = [i for b in (loop.body, loop.continuing) for i in ir.instructions(b) if i.op == "store"]
     for local, old_values, last_store in _carried_locals(loop):
-        producer = producers.get(id(last_store.args[0].ref))
+        producer = producers.get(last_store.args[0].ref)
         if producer is not None and producer.op in TEXTURE_OPS:
             entry += 2 if local.width > 1 else 1
             tested = last_store.args[0].components[0] if local.width == 1 else None
@@ -473,19 +542,9 @@ def _carried_locals(loop: ir.Loop):
         yield last_store[key].attrs["local"], loads, last_store[key]
 
 
-def _producers(body: ir.Block) -> dict[int, ir.Inst]:
-    return {id(i.result): i for i in ir.instructions(body) if i.result is not None}
-
-
-def _blocks(block: ir.Block):
-    yield block
-    for item in block.items:
-        if isinstance(item, ir.If):
-            yield from _blocks(item.then)
-            yield from _blocks(item.otherwise)
-        elif isinstance(item, ir.Loop):
-            yield from _blocks(item.body)
-            yield from _blocks(item.continuing)
+def producer_map(body: ir.Block) -> dict[ir.Value, ir.Inst]:
+    """Value -> the instruction that defines it, for every result in ``body``."""
+    return {i.result: i for i in ir.instructions(body) if i.result is not None}
 
 
 def _counter_init(before: list, counter) -> set[int]:
@@ -506,7 +565,7 @@ def _counter_pattern(loop: ir.Loop) -> bool:
             and exit_if.cond.ref is compare.result and compare.args[0].ref is load.result)
 
 
-def _counter_items(loop: ir.Loop, producers: dict[int, ir.Inst]) -> set[int]:
+def _counter_items(loop: ir.Loop, producers: dict[ir.Value, ir.Inst]) -> set[int]:
     if not _counter_pattern(loop):
         return set()
     load, compare, exit_if = loop.body.items[:3]
@@ -525,11 +584,11 @@ def _counter_items(loop: ir.Loop, producers: dict[int, ir.Inst]) -> set[int]:
     return free
 
 
-def _register_bound(src: ir.Src, producers: dict[int, ir.Inst]) -> bool:
+def _register_bound(src: ir.Src, producers: dict[ir.Value, ir.Inst]) -> bool:
     """A literal or a uniform: a count fxc can put in an integer register for ``rep i#``."""
     if isinstance(src.ref, ir.Const):
         return True
-    producer = producers.get(id(src.ref))
+    producer = producers.get(src.ref)
     return producer is not None and producer.op == "uniform"
 
 
@@ -546,6 +605,29 @@ def _counter_step(continuing: ir.Block, counter) -> list[ir.Inst] | None:
 
 def _is_conditional_break(node: ir.If) -> bool:
     return len(node.then.items) == 1 and isinstance(node.then.items[0], ir.Break) and not node.otherwise.items
+
+
+def _constant_tables(body: ir.Block) -> set[ir.Local]:
+    """Local arrays written only with literals at literal indices (``const float W[7] = ...``).
+
+    fxc keeps such a table in ``def`` registers, and the select chain that reads it at a run-time
+    index takes the elements from there: its stores are no instructions.
+    """
+    literal: dict[ir.Local, bool] = {}
+    for inst in ir.instructions(body):
+        local = inst.attrs.get("local")
+        if inst.op == "store" and isinstance(local, ir.Local) and local.array:
+            literal[local] = literal.get(local, True) and all(isinstance(a.ref, ir.Const) for a in inst.args)
+    return {local for local, only_literals in literal.items() if only_literals}
+
+
+def _read_counts(body: ir.Block) -> dict[ir.Value, int]:
+    """Value -> how many sources (instruction operands and If conditions) read it."""
+    reads: dict[ir.Value, int] = {}
+    for src in _all_sources(body):
+        if isinstance(src.ref, ir.Value):
+            reads[src.ref] = reads.get(src.ref, 0) + 1
+    return reads
 
 
 def _branch_only_compares(body: ir.Block) -> set[int]:
@@ -608,22 +690,23 @@ def _input_registers(insts: list[ir.Inst], program: ir.Program, profile: Profile
 _NO_READ = (-1, ())  # (order of the deepest read flowing in, chain of spans)
 
 
-def dependent_reads(program: ir.Program, profile: Profile) -> list[DependentRead]:
+def dependent_reads(program: ir.Program, profile: Profile,
+                    producers: dict[ir.Value, ir.Inst] | None = None) -> list[DependentRead]:
     """The D3D order of every texture read, in program order.
 
     A read is 0th order when its coordinate is a raw, unmodified interpolant (a ``t#``);
     otherwise it is ``1 + max(0, order of the reads its sources depend on)``.  Dependences flow
     through values and locals; a loop's body is re-run until the orders it produces settle.
     """
-    walker = _OrderWalker(program, profile)
+    walker = _OrderWalker(program, producer_map(program.body) if producers is None else producers)
     walker.block(program.body)
     return [walker.reads[k] for k in sorted(walker.reads, key=walker.position.get)]
 
 
 class _OrderWalker:
-    def __init__(self, program: ir.Program, profile: Profile):
+    def __init__(self, program: ir.Program, producers: dict[ir.Value, ir.Inst]):
         self.program = program
-        self.producers = {i.result: i for i in ir.instructions(program.body) if i.result is not None}
+        self.producers = producers
         self.position = {id(i): n for n, i in enumerate(ir.instructions(program.body))}
         self.value_dep: dict[int, tuple[int, tuple]] = {}
         self.local_dep: dict[int, tuple[int, tuple]] = {}

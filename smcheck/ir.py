@@ -235,6 +235,23 @@ def instructions(block: Block) -> Iterator[Inst]:
             yield item
 
 
+def child_blocks(item: Item) -> tuple[Block, ...]:
+    """The blocks nested directly in ``item``: an If's then / otherwise, a Loop's body / continuing."""
+    if isinstance(item, If):
+        return (item.then, item.otherwise)
+    if isinstance(item, Loop):
+        return (item.body, item.continuing)
+    return ()
+
+
+def blocks(block: Block) -> Iterator[Block]:
+    """``block`` and every block nested in it, outer before inner, in program order."""
+    yield block
+    for item in block.items:
+        for child in child_blocks(item):
+            yield from blocks(child)
+
+
 # ---------------------------------------------------------------- printing
 _XYZW = "xyzw"
 

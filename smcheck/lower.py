@@ -29,6 +29,7 @@ Decisions (docs/ir.md has the full list):
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from typing import Any, Callable, Union
@@ -180,7 +181,7 @@ class _Lowerer:
             elif sym.kind == "output":
                 self.declare_output(sym, f"color{sym.location or 0}")
             elif sym.kind in ("global", "local") or sym.kind == "const" and _needs_storage(sym):
-                self.storage[sym] = self.new_storage(sym.name, sym.type)
+                self.storage[sym] = self.new_storage(sym.name, sym.type, d.span)
                 if d.init is not None:
                     self.span = d.span
                     self.store_tree(self.storage[sym], self.rvalue(d.init), sym.type)
@@ -207,7 +208,9 @@ class _Lowerer:
         self.storage[key] = place
         self.outputs[key] = (place, target)
 
-    def new_storage(self, name: str, ty: Type):
+    def new_storage(self, name: str, ty: Type, span: Span | None = None):
+        if ty.is_array:
+            _check_array_size(name, ty, span or self.span)
         if ty.kind == "struct":
             return {fname: self.new_storage(f"{name}.{fname}", fty) for fname, fty in ty.struct.fields}
         if ty.is_array:
@@ -395,7 +398,7 @@ class _Lowerer:
             sym = d.ref
             if sym is None or sym.kind == "const" and not _needs_storage(sym):
                 continue
-            place = self.new_storage(sym.name, sym.type)
+            place = self.new_storage(sym.name, sym.type, d.span)
             self.storage[_key(sym)] = place
             if d.init is not None:
                 self.span = d.span
@@ -1053,6 +1056,30 @@ class _Lowerer:
 
 def _key(sym: A.Symbol):
     return ("builtin", sym.name) if sym.kind == "builtin" else sym
+
+
+@functools.lru_cache(maxsize=None)
+def _most_registers() -> tuple[int, int]:
+    """(temps, float constants) of the roomiest profile."""
+    from .profiles import all_profiles
+
+    limits = [p.limits for p in all_profiles().values()]
+    return max(l.temps or 0 for l in limits), max(l.float_constants or 0 for l in limits)
+
+
+def _check_array_size(name: str, ty: Type, span: Span | None) -> None:
+    """Refuse a local array no profile's registers can hold, before lowering touches its elements.
+
+    Every element of a variable array takes a register of its own (a temp, or a ``def`` constant
+    for a const table), and the lowering handles arrays element by element, so
+    ``float a[100000000]`` would otherwise take minutes to come out as a budget failure.
+    """
+    temps, constants = _most_registers()
+    needed = _registers(ty)
+    if needed > temps + constants:
+        raise SmcheckError.at(span, f"array '{name}' needs {needed} registers; no pixel-shader profile has more than "
+                                    f"{temps + constants} ({temps} temps + {constants} float constants)",
+                              code="E-array-size")
 
 
 def _registers(ty: Type) -> int:

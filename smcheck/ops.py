@@ -50,6 +50,8 @@ class OpDef:
     commutative: bool = False  # the first two sources may be swapped
     can_saturate: bool = True  # the _sat result modifier is allowed
     src_widths: tuple[int, ...] | None = None  # required source widths; None = the 'same' rule
+    nonnegative_result: bool = False  # the result is >= 0 whatever the sources are (NaN aside)
+    keeps_nonnegative: bool = False  # sources that are all >= 0 give a result >= 0
     doc: str = ""
 
     @property
@@ -117,37 +119,37 @@ _FREE = dict(budget="none", can_saturate=False)
 
 _OP_LIST = [
     # --- arithmetic (D3D9 ps instructions)
-    OpDef("mov", 1, lambda xp, a: a, "alu", doc="copy (swizzles and modifiers live on the source)"),
-    OpDef("add", 2, lambda xp, a, b: a + b, "alu", commutative=True),
-    OpDef("mul", 2, lambda xp, a, b: a * b, "alu", commutative=True),
-    OpDef("mad", 3, lambda xp, a, b, c: a * b + c, "alu", commutative=True, doc="a*b + c"),
-    OpDef("dp2add", 3, _dp2add, "alu", result="scalar", src_widths=(2, 2, 1), doc="a.x*b.x + a.y*b.y + c"),
-    OpDef("dp3", 2, _dot, "alu", result="scalar", commutative=True, src_widths=(3, 3)),
-    OpDef("dp4", 2, _dot, "alu", result="scalar", commutative=True, src_widths=(4, 4)),
-    OpDef("rcp", 1, _rcp, "alu", per_component=True, doc="1/x; rcp(0) = +inf"),
-    OpDef("rsq", 1, _rsq, "alu", per_component=True, doc="1/sqrt(|x|); rsq(0) = +inf"),
-    OpDef("exp", 1, lambda xp, a: xp.exp2(a), "alu", per_component=True, doc="2^x"),
+    OpDef("mov", 1, lambda xp, a: a, "alu", keeps_nonnegative=True, doc="copy (swizzles and modifiers live on the source)"),
+    OpDef("add", 2, lambda xp, a, b: a + b, "alu", commutative=True, keeps_nonnegative=True),
+    OpDef("mul", 2, lambda xp, a, b: a * b, "alu", commutative=True, keeps_nonnegative=True),
+    OpDef("mad", 3, lambda xp, a, b, c: a * b + c, "alu", commutative=True, keeps_nonnegative=True, doc="a*b + c"),
+    OpDef("dp2add", 3, _dp2add, "alu", result="scalar", src_widths=(2, 2, 1), keeps_nonnegative=True, doc="a.x*b.x + a.y*b.y + c"),
+    OpDef("dp3", 2, _dot, "alu", result="scalar", commutative=True, src_widths=(3, 3), keeps_nonnegative=True),
+    OpDef("dp4", 2, _dot, "alu", result="scalar", commutative=True, src_widths=(4, 4), keeps_nonnegative=True),
+    OpDef("rcp", 1, _rcp, "alu", per_component=True, keeps_nonnegative=True, doc="1/x; rcp(0) = +inf"),
+    OpDef("rsq", 1, _rsq, "alu", per_component=True, nonnegative_result=True, doc="1/sqrt(|x|); rsq(0) = +inf"),
+    OpDef("exp", 1, lambda xp, a: xp.exp2(a), "alu", per_component=True, nonnegative_result=True, doc="2^x"),
     OpDef("log", 1, lambda xp, a: xp.log2(xp.abs(a)), "alu", per_component=True, doc="log2|x|; log(0) = -inf"),
-    OpDef("pow", 2, lambda xp, a, b: xp.power(xp.abs(a), b), "alu", per_component=True, doc="|a|^b"),
+    OpDef("pow", 2, lambda xp, a, b: xp.power(xp.abs(a), b), "alu", per_component=True, nonnegative_result=True, doc="|a|^b"),
     OpDef("nrm", 1, _nrm, "alu", result="vec3", src_widths=(3,), doc="3-component normalize"),
     OpDef(
         "sincos", 1, _sincos, "alu", result="sincos", can_saturate=False, src_widths=(1,),
         doc="(cos x, sin x); x must already be range-reduced to [-pi, pi]",
     ),
-    OpDef("frc", 1, _frc, "alu", can_saturate=False, doc="x - floor(x)"),
-    OpDef("min", 2, lambda xp, a, b: xp.minimum(a, b), "alu", commutative=True),
+    OpDef("frc", 1, _frc, "alu", can_saturate=False, nonnegative_result=True, doc="x - floor(x)"),
+    OpDef("min", 2, lambda xp, a, b: xp.minimum(a, b), "alu", commutative=True, keeps_nonnegative=True),
     OpDef("max", 2, lambda xp, a, b: xp.maximum(a, b), "alu", commutative=True),
     OpDef("cmp", 3, _cmp, "alu", doc="a >= 0 ? b : c, per component"),
     OpDef("lrp", 3, _lrp, "alu", doc="a*b + (1-a)*c"),
-    OpDef("abs", 1, lambda xp, a: xp.abs(a), "alu", doc="|x| (ps_3_0 uses the free _abs modifier instead)"),
+    OpDef("abs", 1, lambda xp, a: xp.abs(a), "alu", nonnegative_result=True, doc="|x| (ps_3_0 uses the free _abs modifier instead)"),
     OpDef("crs", 2, _crs, "alu", result="vec3", src_widths=(3, 3), doc="cross product"),
     OpDef("dsx", 1, None, "alu", doc="screen-space x derivative (needs the pixel quad)"),
     OpDef("dsy", 1, None, "alu", doc="screen-space y derivative (needs the pixel quad)"),
     # --- compare helpers: 1.0 / 0.0 per component (legalize expands them to add + cmp)
-    OpDef("slt", 2, _compare(lambda a, b: a < b), "alu", doc="a < b ? 1 : 0"),
-    OpDef("sge", 2, _compare(lambda a, b: a >= b), "alu", doc="a >= b ? 1 : 0"),
-    OpDef("seq", 2, _compare(lambda a, b: a == b), "alu", commutative=True, doc="a == b ? 1 : 0"),
-    OpDef("sne", 2, _compare(lambda a, b: a != b), "alu", commutative=True, doc="a != b ? 1 : 0"),
+    OpDef("slt", 2, _compare(lambda a, b: a < b), "alu", nonnegative_result=True, doc="a < b ? 1 : 0"),
+    OpDef("sge", 2, _compare(lambda a, b: a >= b), "alu", nonnegative_result=True, doc="a >= b ? 1 : 0"),
+    OpDef("seq", 2, _compare(lambda a, b: a == b), "alu", commutative=True, nonnegative_result=True, doc="a == b ? 1 : 0"),
+    OpDef("sne", 2, _compare(lambda a, b: a != b), "alu", commutative=True, nonnegative_result=True, doc="a != b ? 1 : 0"),
     # --- texture (attrs: sampler, dim); executed by the sampler, not by evaluate
     OpDef("texld", 1, None, doc="sample at coord (2 components for 2d, 3 for cube / 3d)", **_T),
     OpDef("texldb", 2, None, doc="sample with an LOD bias (scalar second source)", **_T),
@@ -174,7 +176,7 @@ _OP_LIST = [
     OpDef(
         "output", 1, None, result="none", pure=False, doc="attrs target: 'color0'..'color3' | 'depth'", **_FREE
     ),
-    OpDef("vec", -1, _concat, result="concat", doc="the components of its sources, concatenated", **_FREE),
+    OpDef("vec", -1, _concat, result="concat", keeps_nonnegative=True, doc="the components of its sources, concatenated", **_FREE),
 ]
 
 OPS: dict[str, OpDef] = {op.name: op for op in _OP_LIST}

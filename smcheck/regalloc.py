@@ -32,8 +32,8 @@ from dataclasses import dataclass, field
 from typing import Iterable, Union
 
 from . import ir
+from .ops import TEXTURE_OPS
 
-TEXTURE_OPS = frozenset({"texld", "texldb", "texldp", "texldl", "texldd"})
 NOT_TEMPS = frozenset({"input", "uniform"})  # t#/v# and c# registers
 
 Slot = Union[ir.Value, ir.Local, tuple]  # (Local, element, first component) for arrays / wide locals

@@ -420,9 +420,6 @@ def test_unsupported_block_gives_one_error(tmp_path, capsys):
     assert code == 1 and err.count("error:") == 1, err
 
 
-@pytest.mark.xfail(strict=True, reason="lower.py: a local 'float a[100000000]' is lowered element by element "
-                   "(read_place reads every element), so budget runs for minutes; refuse arrays larger than the "
-                   "profile can hold (e.g. > 4 x the temp registers) with a located error before lowering them")
 def test_huge_local_array_is_refused_quickly(tmp_path):
     path = shader(tmp_path, "#version 120\nvoid main() { float a[100000000]; a[0] = 1.0; gl_FragColor = vec4(a[0]); }\n")
     try:

@@ -253,8 +253,8 @@ def test_lrp_and_texkill_follow_the_validator_in_ps_2_0_and_the_comment_in_ps_3_
     b.emit("texkill", x)
     b.output(b.emit("lrp", a, x, y, width=4))
     c20, c30 = count(b.program, "ps_2_0"), count(b.program, "ps_3_0")
-    assert (c20.arithmetic, c20.texture) == (2 + 1, 1)
-    assert (c30.arithmetic, c30.texture) == (1 + 1, 0)
+    assert (c20.arithmetic, c20.texture) == (2 + 1, 1)  # lrp + mov oC0
+    assert (c30.arithmetic, c30.texture) == (1 + 1 + 1, 0)  # lrp, texkill, and one more: lrp into oC0 is add + mad
 
 
 def test_abs_modifier_is_free_only_in_ps_3_0():
@@ -272,6 +272,64 @@ def test_outputs_and_stores_of_uncomputed_values_need_a_mov_in_ps_3_0():
     b2 = Builder()
     b2.output(b2.emit("vec", b2.emit("mul", b2.input("c", 3), 2.0, width=3), 1.0, width=4))
     assert count(b2.program, "ps_3_0").arithmetic == 2  # mul + mov of the literal .w
+
+
+def _fog_tail(texel_also_read_by: str) -> ir.Program:
+    """es100_fog's end: ``vec4(<op>(f, texel.rgb, fog), texel.a)`` written to color0."""
+    b = Builder()
+    f, fog = b.input("f", 1), b.uniform("fog", 3)
+    texel = b.tex("colorMap", b.input("uv", 2))
+    rgb = b.emit(texel_also_read_by, f, swz(texel, "xyz"), fog, width=3)
+    b.output(b.emit("vec", rgb, swz(texel, "w"), width=4))
+    return b.program
+
+
+def test_a_vec_piece_still_read_elsewhere_is_moved_unless_its_reader_overwrites_it():
+    # lrp r2.xyz, r1.x, r0, c1; mov r2.w, r0.w; mov oC0, r2 (es100_fog ps_2_0): the texel is
+    # read by the lrp and the vec, and a lrp does not write over its source
+    lrp = _fog_tail("lrp")
+    assert count(lrp, "ps_2_0").arithmetic == 2 + 1 + 1
+    # mad r0.xyz, r1.x, r0, c1 writes over the texel's .xyz and leaves .w in place: no mov
+    mad = _fog_tail("mad")
+    assert count(mad, "ps_2_0").arithmetic == 1 + 1
+    # ps_3_0 writes each piece to oC0: mov oC0.w, r1.w, and the lrp becomes add + mad oC0.xyz
+    assert count(lrp, "ps_3_0").arithmetic == 1 + 1 + 1
+    assert count(mad, "ps_3_0").arithmetic == 1
+
+
+def test_a_vec_piece_read_by_two_other_pieces_is_moved():
+    # dp2add r0.x, r1, ...; dp2add r0.y, r1, ...; mov r0.z, r1.z (v110_matrix_ops ps_2_0)
+    b = Builder()
+    v = b.emit("mul", b.input("a", 3), b.input("b", 3), width=3)
+    x = b.emit("dp2add", swz(v, "xy"), ir.const(0.8, 0.6), 0.0, width=1)
+    y = b.emit("dp2add", swz(v, "xy"), ir.const(-0.6, 0.8), 0.0, width=1)
+    b.output(b.emit("vec", x, y, swz(v, "z"), width=3))
+    assert count(b.program, "ps_3_0").arithmetic == 1 + 2 * 2 + 1
+
+
+def test_const_tables_at_one_index_share_one_select_chain_and_cost_no_stores():
+    """v330_pom_soft_shadow: two const float[7] read at k are one chain of 7 vec2 cmps."""
+    def program(tables: int) -> ir.Program:
+        b = Builder()
+        arrays = [ir.Local(f"t{n}", 1, array=7) for n in range(tables)]
+        b.program.locals += arrays
+        for table in arrays:
+            for k in range(7):
+                b.emit("store", float(k + 1), float(k), local=table)
+        k = b.input("k", 1)
+        loads = [b.emit("load", k, width=1, local=table) for table in arrays]
+        total = loads[0]
+        for other in loads[1:]:
+            total = b.emit("add", total, other, width=1)
+        b.output(total)
+        return b.program
+
+    one, two = count(program(1), "ps_3_0").arithmetic, count(program(2), "ps_3_0").arithmetic
+    assert one == 7 + 2 + 1 + 1  # 7 cmp, add per 4 positions, mov of the index, mov oC0 of a load
+    assert two == one - 1 + 1  # no new chain; the add is computed, so no mov oC0
+    varied = program(1)
+    varied.body.items[0].args = (ir.Src(varied.body.items[-2].result), ir.const(0.0))  # a run-time value
+    assert count(varied, "ps_3_0").arithmetic > one
 
 
 def test_float_constants_pack_distinct_literals_four_per_register():
@@ -488,3 +546,81 @@ def test_a_carried_fetch_tested_in_w_is_moved_every_trip():
 
 def test_steep_loop_matches_the_comment_line_with_the_entry_mov():
     assert count(steep_loop(), "ps_3_0").total == 38  # mov r4.x, r3.x before rep i0
+
+
+def _dependence_orders(items: list[ir.Inst], seed: int) -> list[list[ir.Inst]]:
+    """A few orderings of ``items`` that keep every instruction after what it reads (and a
+    local's accesses in program order): the original, latest-ready-first, and seeded shuffles."""
+    import random
+
+    producer = {i.result: i for i in items if i.result is not None}
+    needs = {}
+    last_access = {}
+    for inst in items:
+        deps = {id(producer[a.ref]) for a in inst.args if isinstance(a.ref, ir.Value) and a.ref in producer}
+        local = inst.attrs.get("local")
+        if local is not None:
+            if id(local) in last_access:
+                deps.add(id(last_access[id(local)]))
+            last_access[id(local)] = inst
+        needs[id(inst)] = deps
+
+    def order(pick) -> list[ir.Inst]:
+        done, out = set(), []
+        while len(out) < len(items):
+            ready = [i for i in items if id(i) not in done and needs[id(i)] <= done]
+            chosen = pick(ready)
+            done.add(id(chosen))
+            out.append(chosen)
+        return out
+
+    rng = random.Random(seed)
+    return [list(items), order(lambda ready: ready[-1])] + [order(rng.choice) for _ in range(4)]
+
+
+def _compiled_items(path: str, profile: str) -> list[ir.Inst]:
+    from pathlib import Path
+
+    from smcheck.compile import compile_program
+    from smcheck.frontend import load_shader
+
+    program = compile_program(load_shader(Path(__file__).resolve().parents[1] / path), profile)
+    assert all(isinstance(i, ir.Inst) for i in program.body.items)  # ps_2_x: straight-line code
+    return program.body.items
+
+
+@pytest.mark.parametrize("path, pressure_varies", [("shaders/ps20/steep_parallax_fallback.frag", True),
+                                                    ("shaders/ps20/parallax_offset_limit.frag", False),
+                                                    ("tests/corpus/valid/v110_noise3d.frag", True)])
+def test_straight_line_temps_match_allocate_on_reorderings(path, pressure_varies):
+    from smcheck.regalloc import StraightLineTemps
+
+    items = _compiled_items(path, "ps_2_0")
+    temps = StraightLineTemps(items, texture_write_full=True)
+    counts = []
+    for order in _dependence_orders(items, seed=len(items)):
+        expected = allocate(ir.Program(ir.Block(order)), texture_write_full=True).registers
+        assert temps.registers(order) == expected
+        counts.append(expected)
+    assert len(set(counts)) > 1 or not pressure_varies  # the orderings do reach different counts
+
+
+def test_straight_line_temps_match_allocate_with_locals_and_arrays():
+    from smcheck.regalloc import StraightLineTemps
+
+    b = Builder()
+    uv = b.input("uv", 2)
+    scalar, table = b.local("s", 1), ir.Local("t", 4, array=2)
+    b.program.locals.append(table)
+    texel = b.tex("map", uv)
+    b.emit("store", swz(texel, "x"), local=scalar)
+    b.emit("store", texel, 1.0, local=table)
+    other = b.tex("map", b.emit("mul", uv, 2.0, width=2))
+    loaded = b.emit("load", width=1, local=scalar)
+    row = b.emit("load", 1.0, width=4, local=table)
+    b.output(b.emit("mad", row, loaded, other, width=4))
+    items = b.program.body.items
+    for texture_write_full in (False, True):
+        temps = StraightLineTemps(items, texture_write_full=texture_write_full)
+        for order in _dependence_orders(items, seed=7):
+            assert temps.registers(order) == allocate(ir.Program(ir.Block(order)), texture_write_full).registers

@@ -431,3 +431,22 @@ def test_steep_parallax_with_no_bump_loses_its_march():
     flat = compile_program(fe, "ps_3_0", constants={"bumpScale": 0.0}, check_each_pass=True)
     assert _loops(generic) and not _loops(flat)
     assert cost.count(flat, "ps_3_0").executed_max < cost.count(generic, "ps_3_0").executed_max / 50
+
+
+@pytest.mark.parametrize("types, local, refused", [
+    ("", "float a[256];", False),  # as many registers as ps_3_0 has temps and constants together
+    ("", "float a[257];", True),
+    ("", "mat4 a[65];", True),  # 4 registers an element
+    ("struct S { vec4 p; vec4 q; };", "S a[129];", True),  # one register a field
+])
+def test_local_arrays_larger_than_every_register_file_are_refused_before_lowering(types, local, refused):
+    text = f"{types}\nvoid main() {{\n  {local}\n  gl_FragColor = vec4(1.0);\n}}\n"
+    fe = compile_source(text, "t.frag")
+    assert fe.ok, fe.sink.format(fe.sources)
+    if not refused:
+        assert compile_program(fe, "ps_3_0") is not None
+        return
+    with pytest.raises(SmcheckError) as err:
+        compile_program(fe, "ps_3_0")
+    diag = err.value.diagnostics[0]
+    assert diag.code == "E-array-size" and diag.span.line == 3 and "'a' needs" in diag.message

@@ -834,3 +834,30 @@ def test_vectorise_packs_vec2_pairs_and_leaves_ps20_and_dependent_work_alone():
     mads = [i for i in insts(b.program) if i.op == "mad"]
     assert [m.result.width for m in mads] == [4, 2]
     assert mads[0].args[0].components == (0, 1, 0, 1) and mads[0].args[2].components == (0, 1, 0, 1)
+
+
+# ---------------------------------------------------------------- the pipeline driver
+PIPELINE_SHADERS = ["shaders/ps20/steep_parallax_fallback.frag", "shaders/ps30/pom.frag",
+                    "tests/corpus/valid/v330_pom_soft_shadow.frag", "tests/corpus/valid/v130_toon_switch.frag",
+                    "tests/corpus/valid/v110_matrix_ops.frag"]
+
+
+@pytest.mark.parametrize("profile", ["ps_2_0", "ps_3_0"])
+@pytest.mark.parametrize("path", PIPELINE_SHADERS)
+def test_skipping_passes_that_changed_nothing_gives_the_same_ir_as_running_them_all(path, profile):
+    from pathlib import Path
+
+    from smcheck.frontend import load_shader
+    from smcheck.lower import lower_program
+
+    fe = load_shader(Path(__file__).resolve().parents[1] / path)
+    texts = []
+    for rerun in (False, True):
+        program = lower_program(fe.unit, fe.filename)
+        try:
+            run_pipeline(program, context_for(profile), rerun_unchanged=rerun)
+        except SmcheckError as exc:  # a loop ps_2_0 cannot unroll: the same refusal both ways
+            texts.append(("error", exc.diagnostics[0].code))
+            continue
+        texts.append(ir.format_program(program, stable=True))
+    assert texts[0] == texts[1]

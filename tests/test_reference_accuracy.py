@@ -41,18 +41,8 @@ KNOWN_GAP_FRACTION = 0.55  # the bound a listed known total gap must still stay 
 
 #: (shader name as in refcompile.json, profile, check) -> why smcheck is off there
 KNOWN_GAPS: dict[tuple[str, str, str], str] = {
-    ("corpus.es100_fog", "ps_2_0", "total"): (
-        "fxc gathers the lrp result and the texel's .w into one register with a mov before mov oC0; "
-        "the IR's vec of two registers is free"),
-    ("corpus.es100_fog", "ps_3_0", "total"): "same mov as ps_2_0, plus fxc writes each piece of the vec to oC0 "
-                                             "with its own instruction",
-    ("corpus.v110_matrix_ops", "ps_2_0", "total"): (
-        "fxc builds vec4(texCoord, 0, 1) in a temp (2 movs) for two dp4 where smcheck's column chain "
-        "needs 3 instructions, and spends a mov gathering the lrp's .z beside the dp2add results"),
-    ("corpus.v330_pom_soft_shadow", "ps_3_0", "total"): (
-        "fxc reads the two const arrays at the loop's run-time index with one chain of vec2 selects "
-        "(cmp r3.yz, 7 per trip); smcheck charges each array's load its own chain (vectorise packs "
-        "instructions, not the cost model's per-element selects)"),
+    # none left: es100_fog (vec gathering movs, lrp into oC0), v110_matrix_ops (the same movs) and
+    # v330_pom_soft_shadow (two const tables on one select chain) are modelled (docs/cost-model.md)
 }
 
 

@@ -53,13 +53,15 @@ def pipeline_for(profile: str) -> list:
     return stages
 
 
-def run_pipeline(program: ir.Program, ctx: PassContext, *, check: bool = False, max_rounds: int = 12) -> ir.Program:
+def run_pipeline(program: ir.Program, ctx: PassContext, *, check: bool = False, max_rounds: int = 12,
+                 rerun_unchanged: bool = False) -> ir.Program:
     """Run ``ctx.profile``'s stages on ``program``; ``check`` verifies the IR after every pass.
 
     A pass that changed nothing is not run again until another pass changes the program: it
     would see the same IR and change nothing again (every pass is deterministic, and returns
     True whenever it edits anything).  So the last round of a fixed point re-runs only the
     passes after the last change, and a cleanup after a pass that did nothing costs nothing.
+    ``rerun_unchanged`` runs every pass every time anyway (tests check the skipping changes nothing).
     """
     from ..ircheck import check_program
 
@@ -68,7 +70,7 @@ def run_pipeline(program: ir.Program, ctx: PassContext, *, check: bool = False, 
 
     def apply(module) -> bool:
         nonlocal edits
-        if unchanged_at.get(module.NAME) == edits:
+        if not rerun_unchanged and unchanged_at.get(module.NAME) == edits:
             return False
         changed = module.run(program, ctx)
         if check:

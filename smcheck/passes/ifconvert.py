@@ -23,7 +23,7 @@ from __future__ import annotations
 from .. import ir
 from ..diagnostics import SmcheckError
 from ..ir import Block, Break, Continue, If, Inst, Local, Loop, Return, Src
-from .util import PassContext, const_src, contains, negate, new_inst, widen
+from .util import PassContext, child_blocks, const_src, contains, negate, new_inst, widen
 
 NAME = "ifconvert"
 
@@ -36,14 +36,12 @@ def _convert_block(block: Block, ctx: PassContext, program: ir.Program) -> bool:
     changed = False
     items: list = []
     for item in block.items:
-        if isinstance(item, Loop):
-            changed |= _convert_block(item.body, ctx, program) | _convert_block(item.continuing, ctx, program)
-        elif isinstance(item, If):
-            changed |= _convert_block(item.then, ctx, program) | _convert_block(item.otherwise, ctx, program)
-            if _convertible(item, ctx):
-                items += _flatten(item, program)
-                changed = True
-                continue
+        for child in child_blocks(item):  # innermost Ifs first
+            changed |= _convert_block(child, ctx, program)
+        if isinstance(item, If) and _convertible(item, ctx):
+            items += _flatten(item, program)
+            changed = True
+            continue
         items.append(item)
     block.items = items
     return changed

@@ -15,11 +15,9 @@ path), drops ``max(b, 0)``, and tests ``b == 0`` as ``cmp -b`` without squaring:
 from __future__ import annotations
 
 from ..ir import Inst, Src, Value
-from ..ops import COMPARE_OPS
+from ..ops import OPS
 from .util import const_values, same_src
 
-_ALWAYS = {"frc", "exp", "rsq", "abs"} | set(COMPARE_OPS)  # results that are >= 0 whatever they read
-_ALL_ARGS = {"add", "mul", "mad", "min", "mov", "vec", "rcp", "dp3", "dp4", "dp2add"}
 MAX_DEPTH = 16
 
 
@@ -35,7 +33,8 @@ def nonnegative(src: Src, defs: dict[Value, Inst], depth: int = 0) -> bool:
     inst = defs.get(src.ref) if isinstance(src.ref, Value) else None
     if inst is None:
         return False
-    if inst.sat or inst.op in _ALWAYS:
+    op = OPS[inst.op]
+    if inst.sat or op.nonnegative_result:
         return True
     args = inst.args
     if inst.op in ("mul", "dp3", "dp4") and same_src(args[0], args[1]):
@@ -48,7 +47,7 @@ def nonnegative(src: Src, defs: dict[Value, Inst], depth: int = 0) -> bool:
         floored = _floored(inst, defs)
         if floored is not None:  # floor(x) >= 0 exactly when x >= 0
             return nonnegative(floored, defs, depth + 1)
-    if inst.op in _ALL_ARGS:
+    if op.keeps_nonnegative:
         return all(nonnegative(a, defs, depth + 1) for a in args)
     return False
 

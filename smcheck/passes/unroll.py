@@ -29,7 +29,7 @@ from .. import ir
 from ..diagnostics import SmcheckError
 from ..ir import Block, Break, Continue, If, Inst, Local, Loop, Return, Src
 from ..ops import OPS
-from .util import PassContext, clone_block, const_src, const_values, contains
+from .util import PassContext, child_blocks, clone_block, const_src, const_values, contains
 
 NAME = "unroll"
 PS30_UNROLL_TRIPS = 3  # measured: 2 trips unrolled by fxc, 4, 7 and 11 kept as rep
@@ -59,15 +59,12 @@ def _unroll_block(block: Block, program: ir.Program, wanted) -> bool:
     changed = False
     items: list = []
     for item in block.items:
-        if isinstance(item, If):
-            changed |= _unroll_block(item.then, program, wanted) | _unroll_block(item.otherwise, program, wanted)
-        elif isinstance(item, Loop):
-            changed |= _unroll_block(item.body, program, wanted)  # innermost first
-            changed |= _unroll_block(item.continuing, program, wanted)
-            if wanted(item):
-                items += unroll(item, program)
-                changed = True
-                continue
+        for child in child_blocks(item):  # innermost loops first
+            changed |= _unroll_block(child, program, wanted)
+        if isinstance(item, Loop) and wanted(item):
+            items += unroll(item, program)
+            changed = True
+            continue
         items.append(item)
     block.items = items
     return changed

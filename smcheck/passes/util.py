@@ -16,7 +16,7 @@ from typing import Callable, Iterator
 
 from .. import ir
 from ..diagnostics import DiagnosticSink
-from ..ir import Block, Const, If, Inst, Loop, Src, Value
+from ..ir import Block, Const, If, Inst, Loop, Src, Value, blocks, child_blocks  # noqa: F401 - re-exported
 
 
 @dataclass
@@ -31,18 +31,6 @@ class PassContext:
 
 
 # ---------------------------------------------------------------- walking
-def blocks(block: Block) -> Iterator[Block]:
-    """``block`` and every block nested in it."""
-    yield block
-    for item in block.items:
-        if isinstance(item, If):
-            yield from blocks(item.then)
-            yield from blocks(item.otherwise)
-        elif isinstance(item, Loop):
-            yield from blocks(item.body)
-            yield from blocks(item.continuing)
-
-
 def all_srcs(program: ir.Program) -> Iterator[Src]:
     for item in ir.walk(program.body):
         if isinstance(item, Inst):
