@@ -202,7 +202,7 @@ class _Compiler:
 
     def __init__(self, program: ir.Program, mode: PrecisionMode, quad: int, limits: Limits,
                  uniforms: dict[str, np.ndarray], samplers: Mapping[str, object],
-                 derivatives: str = "coarse", skip: "Skip | None" = None):
+                 derivatives: str, skip: "Skip | None" = None):
         self.program = program
         self.skip = skip or Skip()
         self.mode = mode

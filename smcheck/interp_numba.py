@@ -76,6 +76,8 @@ def unsupported(program: ir.Program, mode, samplers: Mapping[str, object], quad:
             return "local arrays"
         if inst.op not in OPS and inst.op not in ("texkill", "discard"):
             return f"op '{inst.op}'"
+        if inst.op in OPS and OPS[inst.op].evaluate is not None and inst.op not in ALU_TEMPLATES:
+            return f"op '{inst.op}' has no compiled form (interp_numba.ALU_TEMPLATES)"
     if quad > 1 and not _quad_ops_at_top(program, samplers):
         return "derivatives inside control flow or after a lane may have left"
     return None
@@ -243,7 +245,7 @@ class _Generator:
         self.limits = limits
         self.input_rows, self.uniform_rows, self.outputs = input_rows, uniform_rows, outputs
         self.lines: list[str] = []
-        self.consts: dict[float, str] = {}
+        self.consts: dict[int, str] = {}  # float32 bits -> name
         self.values: set[tuple[int, int]] = set()
         self.locals: dict[int, int] = {}
         self.tex_index = {name: k for k, name in enumerate(sorted(
@@ -263,12 +265,14 @@ class _Generator:
         self.lines.append("    " * depth + text)
 
     def const(self, x: float) -> str:
-        key = float(np.float32(x)) if not math.isnan(x) else float("nan")
-        name = self.consts.get(key) if not math.isnan(key) else None
+        """One name per float32 bit pattern (keyed by the float, 0.0 and -0.0 would share one)."""
+        value = np.float32(x)
+        key = int(value.view(np.uint32))
+        name = self.consts.get(key)
         if name is None:
             name = f"_k{len(self.constant_names)}"
             self.consts[key] = name
-            self.constant_names[name] = np.float32(x)
+            self.constant_names[name] = value
         return name
 
     def var(self, vid: int, comp: int, lane=None) -> str:
@@ -659,55 +663,94 @@ class _Generator:
         return out
 
     def alu(self, inst: ir.Inst, lane: int, depth: int) -> list[str]:
-        op = inst.op
-        args = [self.src(s, lane) for s in inst.args]
-        widths = [s.width for s in inst.args]
-        w = max(widths) if widths else 1
-        one, zero = "_one", "_zero"
-        per = {
-            "mov": lambda a: a, "abs": lambda a: f"abs({a})",
-            "add": lambda a, b: f"({a} + {b})", "mul": lambda a, b: f"({a} * {b})",
-            "mad": lambda a, b, c: f"({a} * {b} + {c})",
-            "rcp": lambda a: f"({one} / {a})", "rsq": lambda a: f"({one} / np.sqrt(abs({a})))",
-            # transcendentals: float64, rounded once (interp.py does the same; bit-identical)
-            "exp": lambda a: f"np.float32(np.exp2(np.float64({a})))",
-            "log": lambda a: f"np.float32(np.log2(np.float64(abs({a}))))",
-            "pow": lambda a, b: f"np.float32(np.power(np.float64(abs({a})), np.float64({b})))",
-            "frc": lambda a: f"({a} - np.floor({a}))",
-            "min": lambda a, b: f"_vmin({a}, {b})", "max": lambda a, b: f"_vmax({a}, {b})",
-            "cmp": lambda a, b, c: f"({b} if {a} >= {zero} else {c})",
-            "lrp": lambda a, b, c: f"({a} * {b} + ({one} - {a}) * {c})",
-            "slt": lambda a, b: f"({one} if {a} < {b} else {zero})",
-            "sge": lambda a, b: f"({one} if {a} >= {b} else {zero})",
-            "seq": lambda a, b: f"({one} if {a} == {b} else {zero})",
-            "sne": lambda a, b: f"({one} if {a} != {b} else {zero})",
-        }
-        if op in per:
-            fn = per[op]
-            return [fn(*(a(c) for a in args)) for c in range(w)]
-        if op in ("dp3", "dp4", "dp2add"):
-            a, b = args[0], args[1]
-            n = {"dp3": 3, "dp4": 4, "dp2add": 2}[op]
-            e = f"{a(0)} * {b(0)}"
-            for c in range(1, n):
-                e = f"({e} + {a(c)} * {b(c)})"
-            return [f"({e} + {args[2](0)})" if op == "dp2add" else e]
-        if op == "nrm":
-            a = args[0]
-            f = f"nf"
-            dot = f"(({a(0)} * {a(0)} + {a(1)} * {a(1)}) + {a(2)} * {a(2)})"
-            self.emit(depth, f"{f} = _vmin({one} / np.sqrt({dot}), {self.const(FLT_MAX)})")
-            return [f"({a(c)} * {f})" for c in range(3)]
-        if op == "sincos":
-            a = args[0](0)
-            return [f"np.float32(np.cos(np.float64({a})))", f"np.float32(np.sin(np.float64({a})))"]
-        if op == "crs":
-            a, b = args
-            return [f"({a(1)} * {b(2)} - {a(2)} * {b(1)})", f"({a(2)} * {b(0)} - {a(0)} * {b(2)})",
-                    f"({a(0)} * {b(1)} - {a(1)} * {b(0)})"]
-        if op == "vec":
-            return [a(c) for a, s in zip(args, inst.args) for c in range(s.width)]
-        raise NotImplementedError(op)
+        """The result components of an ALU op, from its template in :data:`ALU_TEMPLATES`."""
+        template = ALU_TEMPLATES.get(inst.op)
+        if template is None:  # unsupported() sends such programs to numpy first
+            raise NotImplementedError(f"no compiled form of op '{inst.op}'")
+        return template(self, [self.src(s, lane) for s in inst.args], inst.args, depth)
+
+
+# ================================================================ the ALU ops, spelled out
+# Each op's meaning a second time (ops.OPS[op].evaluate is the first): the same float32 operations
+# in the same order as the numpy backend, so results are bit-identical
+# (tests/test_interp_numba.py runs every op against numpy).  A template gets the generator, one
+# reader per source (component k -> expression, width-1 sources replicate), the Srcs and the
+# indentation depth, and returns one expression per result component.
+_ONE, _ZERO = "_one", "_zero"
+
+
+def _per_component(fn):
+    """A template applying ``fn`` (expressions -> expression) to each component (widest source)."""
+    def template(gen, args, srcs, depth):
+        width = max(s.width for s in srcs)
+        return [fn(*(a(c) for a in args)) for c in range(width)]
+    return template
+
+
+def _dot_product(n: int, a, b) -> str:
+    """a.x*b.x + a.y*b.y + ... left to right, starting from +0 like numpy's ``sum`` (so a sum of
+    -0 products is +0, not -0)."""
+    e = f"({_ZERO} + {a(0)} * {b(0)})"
+    for c in range(1, n):
+        e = f"({e} + {a(c)} * {b(c)})"
+    return e
+
+
+def _nrm(gen, args, srcs, depth):
+    (a,) = args
+    gen.emit(depth, f"nf = _vmin({_ONE} / np.sqrt({_dot_product(3, a, a)}), "
+                    f"{gen.const(FLT_MAX)})")
+    return [f"({a(c)} * nf)" for c in range(3)]
+
+
+def _crs(gen, args, srcs, depth):
+    a, b = args
+    return [f"({a(1)} * {b(2)} - {a(2)} * {b(1)})", f"({a(2)} * {b(0)} - {a(0)} * {b(2)})",
+            f"({a(0)} * {b(1)} - {a(1)} * {b(0)})"]
+
+
+def _float64_once(call: str):
+    """A transcendental in float64, rounded once to float32 (interp.py does the same)."""
+    return lambda *xs: f"np.float32({call.format(*(f'np.float64({x})' for x in xs))})"
+
+
+ALU_TEMPLATES = {
+    **{op: _per_component(fn) for op, fn in {
+        "mov": lambda a: a,
+        "abs": lambda a: f"abs({a})",
+        "add": lambda a, b: f"({a} + {b})",
+        "mul": lambda a, b: f"({a} * {b})",
+        "mad": lambda a, b, c: f"({a} * {b} + {c})",  # not fused: numpy rounds the product
+        "rcp": lambda a: f"({_ONE} / {a})",
+        "rsq": lambda a: f"({_ONE} / np.sqrt(abs({a})))",
+        "exp": _float64_once("np.exp2({0})"),
+        "log": _float64_once("np.log2(abs({0}))"),
+        "pow": _float64_once("np.power(abs({0}), {1})"),
+        "frc": lambda a: f"({a} - np.floor({a}))",
+        "min": lambda a, b: f"_vmin({a}, {b})",
+        "max": lambda a, b: f"_vmax({a}, {b})",
+        "cmp": lambda a, b, c: f"({b} if {a} >= {_ZERO} else {c})",
+        "lrp": lambda a, b, c: f"({a} * {b} + ({_ONE} - {a}) * {c})",
+        # a bool converted to 1.0 / 0.0: no branch, so fewer blocks for numba to compile
+        "slt": lambda a, b: f"np.float32({a} < {b})",
+        "sge": lambda a, b: f"np.float32({a} >= {b})",
+        "seq": lambda a, b: f"np.float32({a} == {b})",
+        "sne": lambda a, b: f"np.float32({a} != {b})",
+    }.items()},
+    "dp3": lambda gen, args, srcs, depth: [_dot_product(3, *args)],
+    "dp4": lambda gen, args, srcs, depth: [_dot_product(4, *args)],
+    "dp2add": lambda gen, args, srcs, depth: [f"({_dot_product(2, args[0], args[1])} + {args[2](0)})"],
+    "nrm": _nrm,
+    "sincos": lambda gen, args, srcs, depth: [_float64_once("np.cos({0})")(args[0](0)),
+                                              _float64_once("np.sin({0})")(args[0](0))],
+    "crs": _crs,
+    "vec": lambda gen, args, srcs, depth: [a(c) for a, s in zip(args, srcs) for c in range(s.width)],
+}
+
+
+def generated_ops() -> frozenset[str]:
+    """The ops the generator can compile from a template (every op with an ``evaluate``)."""
+    return frozenset(ALU_TEMPLATES)
 
 
 # ================================================================ entry point
@@ -777,7 +820,7 @@ def _compile(source: str, constants: dict):
     return kernel
 
 
-def kernel_source(program: ir.Program, samplers, *, quad: int = 4, derivatives: str = "coarse",
+def kernel_source(program: ir.Program, samplers, *, quad: int = 4, derivatives: str = "fine",
                   limits=None) -> str:
     """The generated source for ``program`` (for reading and debugging)."""
     from .interp import Limits
