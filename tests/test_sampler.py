@@ -30,9 +30,10 @@ def gl_wrap(i: int, size: int, mode: str) -> int:
 
 
 def reference_sample(img, s, t, mode, linear):
-    """One lane, one level, straight from the spec's formulas (float64)."""
+    """One lane, one level, straight from the spec's formulas; u = s*W is formed in float32, as the
+    texture unit does (in float64, s = float32(-0.4) times 5 lands just below -2, in float32 on it)."""
     h, w = img.shape[:2]
-    u, v = s * w, t * h
+    u, v = float(np.float32(s) * np.float32(w)), float(np.float32(t) * np.float32(h))
     if not linear:
         return img[gl_wrap(math.floor(v), h, mode), gl_wrap(math.floor(u), w, mode)]
     i0, j0 = math.floor(u - 0.5), math.floor(v - 0.5)
