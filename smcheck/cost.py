@@ -84,6 +84,7 @@ class Counts:
     dependent_reads: list[DependentRead] = field(default_factory=list)
     features: list[FeatureUse] = field(default_factory=list)
     line_slots: dict[tuple[str, int], int] = field(default_factory=dict)
+    vec_copies: dict[int, int] = field(default_factory=dict)  # id(vec Inst) -> movs charged (emit_asm)
 
     @property
     def total(self) -> int:
@@ -117,6 +118,7 @@ def count(program: ir.Program, profile: Profile | str) -> Counts:
     static = slots.block(program.body, depth=0, loop_depth=0, top=True)
     counts = Counts(profile.name, arithmetic=static.alu, texture=static.tex)
     counts.line_slots = slots.line_slots
+    counts.vec_copies = slots.vec_copies
     counts.features = slots.features
     counts.flow_nesting, counts.loop_nesting = slots.max_depth, slots.max_loop_depth
     counts.executed_max = slots.executed(program.body)
@@ -190,6 +192,7 @@ class _SlotCounter:
         self.features: list[FeatureUse] = []
         self.max_depth = self.max_loop_depth = 0
         self.inst_slots: dict[int, int] = {}  # id(Inst) -> slots, reused by ``executed``
+        self.vec_copies: dict[int, int] = {}  # id(vec Inst) -> gathering movs charged
         self.item_overhead: dict[int, tuple[int, int]] = {}  # id(If/Loop) -> (static, per pass)
 
     # -- static count
@@ -327,7 +330,8 @@ class _SlotCounter:
                 return 1
             return 1 if inst.op == "output" and self._lrp_result(inst.args[0].ref) else 0
         if inst.op == "vec":
-            return self._vec_copies(inst)
+            self.vec_copies[id(inst)] = copies = self._vec_copies(inst)
+            return copies
         return 0
 
     def _vec_copies(self, inst: ir.Inst) -> int:

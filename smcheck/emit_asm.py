@@ -442,6 +442,7 @@ class _Emitter:
         self.position = 0
         self.rep_counts: list[int] = []
         self.saved: list[str] = []  # charged copies the listing did not need (1 slot each)
+        self.counts = count(program, self.prof)  # what smcheck charges; the listing adds the rest
 
     # -- tables
     def _literal_groups(self) -> list[set[float]]:
@@ -490,7 +491,7 @@ class _Emitter:
             head += [f"defi i{n}, {count_}, 0, 0, 0" for n, count_ in enumerate(self.rep_counts)]
         head += self._dcl_lines()
         body = ["  " * ln.depth + ln.text for ln in self.lines]
-        c = count(self.program, self.prof)
+        c = self.counts
         tail = [f"// smcheck: {c.total} slots ({c.texture} texture, {c.arithmetic} arithmetic)"]
         legal = [ln for ln in self.lines if ln.legal]
         if legal or self.saved:
@@ -953,6 +954,7 @@ class _Emitter:
             pieces.append((a, tuple(dst[k: k + a.width])))
             k += a.width
         literal_done = False
+        charged = self.counts.vec_copies.get(id(inst), 0)  # movs cost.py already counts
         for a, comps in pieces:
             live = tuple(c for c in comps if c >= 0)
             if not live:
@@ -965,6 +967,8 @@ class _Emitter:
             is_literal = isinstance(a.ref, Const)
             legal = "vec of a computed value" if computed or (is_literal and literal_done) else None
             literal_done |= is_literal
+            if charged > 0:  # the first movs are the ones cost.py charges (one per piece it moves)
+                legal, charged = None, charged - 1
             self.componentwise("mov", (op,), reg, live, legal=legal)
 
     def store(self, inst: Inst) -> None:
