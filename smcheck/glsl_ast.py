@@ -246,6 +246,18 @@ class QualifierDecl(Node):
 
 
 @dataclass(frozen=True)
+class InterfaceBlock(Node):
+    """``uniform B { vec4 v; } b;``: not supported by smcheck.  The parser reports it once; the
+    checker declares ``instance`` (or, for a block without one, each member) with the error type
+    so later uses stay silent."""
+
+    qualifiers: Qualifiers
+    block_name: str
+    members: tuple[VarDecl, ...]
+    instance: str | None = None
+
+
+@dataclass(frozen=True)
 class Param(Node):
     """direction: 'in' | 'out' | 'inout'; name is None in prototypes like ``float f(float);``."""
 
@@ -284,7 +296,7 @@ class Block(Stmt):
 
 @dataclass(frozen=True)
 class DeclStmt(Stmt):
-    decl: Union[VarDecl, StructDecl, PrecisionDecl]
+    decl: Union[VarDecl, StructDecl, PrecisionDecl, InterfaceBlock]
 
 
 @dataclass(frozen=True)
@@ -360,7 +372,7 @@ class Return(Stmt):
     value: Expr | None = None
 
 
-ExternalDecl = Union[VarDecl, StructDecl, PrecisionDecl, QualifierDecl, FunctionDecl]
+ExternalDecl = Union[VarDecl, StructDecl, PrecisionDecl, QualifierDecl, InterfaceBlock, FunctionDecl]
 
 
 @dataclass(frozen=True)
@@ -412,18 +424,28 @@ class FunctionRef:
 
 # ---------------------------------------------------------------- printing
 def dump(node: Any, *, types: bool = False, spans: bool = False, indent: int = 0) -> str:
-    """An indented, stable text form of a tree (used by ``smcheck parse --dump ast`` and goldens)."""
+    """An indented, stable text form of a tree (used by ``smcheck parse --dump ast`` and goldens).
+
+    Written with an explicit stack, so a long chain (``1.0 + 1.0 + ...``) prints however deep it is.
+    """
     out: list[str] = []
-    _dump(node, types, spans, indent, out, label=None)
+    pending: list[Any] = [(node, indent, None)]  # (node, indent, label) or an already formatted line
+    while pending:
+        item = pending.pop()
+        if isinstance(item, str):
+            out.append(item)
+        else:
+            pending.extend(reversed(_dump_one(*item, types, spans, out)))
     return "\n".join(out)
 
 
-def _dump(node: Any, types: bool, spans: bool, indent: int, out: list[str], label: str | None) -> None:
+def _dump_one(node: Any, indent: int, label: str | None, types: bool, spans: bool, out: list[str]) -> list:
+    """Append ``node``'s own line to ``out``; return its children's work items, in order."""
     pad = "  " * indent
     prefix = f"{label}: " if label else ""
     if not is_dataclass(node) or not isinstance(node, Node):
         out.append(f"{pad}{prefix}{node!r}")
-        return
+        return []
     attrs: list[str] = []
     children: list[tuple[str, Any]] = []
     for f in fields(node):
@@ -445,14 +467,15 @@ def _dump(node: Any, types: bool, spans: bool, indent: int, out: list[str], labe
     head = f"{pad}{prefix}{type(node).__name__}"
     out.append(head + (" " + " ".join(attrs) if attrs else ""))
     single_child_kinds = len(children) == 1
+    work: list[Any] = []
     for name, value in children:
         child_label = None if single_child_kinds and not isinstance(value, tuple) and name in _UNLABELLED else name
         if isinstance(value, tuple):
-            out.append(f"{pad}  {name}:")
-            for v in value:
-                _dump(v, types, spans, indent + 2, out, None)
+            work.append(f"{pad}  {name}:")
+            work.extend((v, indent + 2, None) for v in value)
         else:
-            _dump(value, types, spans, indent + 1, out, None if name in _UNLABELLED else child_label)
+            work.append((value, indent + 1, None if name in _UNLABELLED else child_label))
+    return work
 
 
 _UNLABELLED = {"operand", "expr", "decl", "body", "base"}

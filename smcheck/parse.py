@@ -10,7 +10,9 @@ The grammar lives in ``glsl.lark`` (lark, LALR(1)).  This module does three thin
    every statement / declaration boundary the parser stack is checkpointed; after a syntax error
    the tokens up to the next ``;`` or closing ``}`` at that nesting depth are skipped and parsing
    resumes from the checkpoint, so one run reports every broken statement.
-3. **Building the AST** with a lark ``Transformer``; problems it finds (bad literals, misplaced
+3. **Building the AST** with lark's non-recursive ``Transformer``, so a long flat chain
+   (``1.0 + 1.0 + ...``, ``a.b.c``, ``else if``) costs no Python recursion; only real nesting
+   counts against :data:`MAX_NESTING`.  Problems the builder finds (bad literals, misplaced
    qualifiers, version-gated syntax) are collected and reported afterwards, never raised.
 
     >>> from smcheck.preprocess import PreprocessedSource
@@ -35,8 +37,9 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Iterable
 
-from lark import Lark, Token, Transformer, Tree, v_args
+from lark import Lark, Token, Tree, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedToken, VisitError
+from lark.visitors import Transformer_NonRecursive
 
 from . import glsl_ast as A
 from .diagnostics import Diagnostic, DiagnosticSink, SmcheckError, Span
@@ -44,6 +47,13 @@ from .preprocess import PreprocessedSource
 
 GRAMMAR_PATH = Path(__file__).with_name("glsl.lark")
 MAX_ERRORS = 25  # syntax + lexical errors per file before giving up
+# Levels of real nesting (a parenthesised operand, a unary operand, a block or statement inside
+# another) that the later stages recurse through, a few Python frames per level: 128 keeps well
+# inside Python's default limit of 1000 frames.  Chain links (below) do not count.
+MAX_NESTING = 128
+# tree rule -> the child position that continues a chain of the same rule: the left operand of
+# ``a + b + c``, the base of ``a.b.c`` / ``a[i][j]``, the ``else`` branch of ``else if``.
+_CHAIN_LINK = {"binary": 0, "sequence": 0, "field": 0, "index": 0, "if_statement": 2}
 
 _TOKEN_WORDS = {
     "NAME": "identifier",
@@ -89,11 +99,12 @@ def _parse(pre: PreprocessedSource, sink: DiagnosticSink) -> A.TranslationUnit |
     if tree is None or reporter.count:
         return None
     builder = _AstBuilder(pre)
-    try:
-        decls = _transform(builder, tree)
-    except RecursionError:  # lark's Transformer recurses once per tree level
-        sink.error(pre.span(1, 1), "the shader is nested too deeply to parse (an expression or block thousands of levels deep)", "E-nesting")
+    too_deep = _first_too_deep(tree)
+    if too_deep is not None:
+        sink.error(builder._span(too_deep.meta), f"the shader is nested too deeply to parse (more than {MAX_NESTING} "
+                   "levels of nested expressions or statements)", "E-nesting")
         return None
+    decls = _transform(builder, tree)
     sink.extend(builder.diagnostics)
     return A.TranslationUnit(
         pre.span(1, 1),
@@ -102,6 +113,26 @@ def _parse(pre: PreprocessedSource, sink: DiagnosticSink) -> A.TranslationUnit |
         es=pre.es,
         extensions=tuple((name, behaviour) for name, behaviour, *_ in pre.extensions),
     )
+
+
+def _first_too_deep(tree: Tree) -> Tree | None:
+    """The first subtree nested more than MAX_NESTING levels deep, or None.
+
+    Walked with an explicit stack.  A child that continues its parent's chain (``_CHAIN_LINK``)
+    sits at its parent's level, so ``1.0 + 1.0 + ... + 1.0`` is flat however long it is, while
+    ``-(-(-(...)))`` is as deep as it is written.
+    """
+    stack = [(tree, 0)]
+    while stack:
+        node, depth = stack.pop()
+        if depth > MAX_NESTING:
+            return node
+        link = _CHAIN_LINK.get(node.data)
+        for position, child in enumerate(node.children):
+            if isinstance(child, Tree):
+                continues_chain = position == link and child.data == node.data
+                stack.append((child, depth if continues_chain else depth + 1))
+    return None
 
 
 def _transform(builder: "_AstBuilder", tree: Tree) -> list:
@@ -427,8 +458,11 @@ def _op_token(self, meta, children):
 
 
 @v_args(meta=True)
-class _AstBuilder(Transformer):
+class _AstBuilder(Transformer_NonRecursive):
     """Bottom-up lark tree -> glsl_ast conversion.  Diagnostics are collected in ``diagnostics``.
+
+    The non-recursive transformer calls the same callbacks in the same (post-)order as lark's
+    ``Transformer``, from an explicit stack, so tree depth costs no Python recursion.
 
     Example: ``uniform highp vec3 a;`` arrives as
     ``var_declaration(fully_specified_type(type_qualifier(...), type_specifier(basic_type)), declarator)``
@@ -546,8 +580,16 @@ class _AstBuilder(Transformer):
         return A.QualifierDecl(self._span(meta), qualifiers, tuple(str(n) for n in names))
 
     def interface_block(self, meta, children):
-        self._error(self._span(meta), "interface blocks ('uniform Name { ... };') are not supported by smcheck", "E-unsupported")
-        return None
+        """Unsupported: one error here; the node lets the checker declare the block's names
+        (error-typed), so their uses add no 'undeclared identifier' errors."""
+        quals, block_name, *members, instance, _array = children
+        full = _FullType(tuple(quals), A.TypeSpec(self._span(meta), str(block_name)), self._span(meta))
+        qualifiers = self._qualifiers(full)
+        storage = qualifiers.storage or "uniform"
+        span = self._span(meta)
+        self._error(span, f"interface blocks ('{storage} Name {{ ... }};') are not supported by smcheck", "E-unsupported")
+        return A.InterfaceBlock(span, qualifiers, str(block_name), tuple(members),
+                                str(instance) if instance is not None else None)
 
     def struct_specifier(self, meta, children):
         name, *members = children

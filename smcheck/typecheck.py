@@ -48,6 +48,10 @@ _EQUALITY_OPS = {"==", "!="}
 _ARITHMETIC_OPS = {"+", "-", "*", "/"}
 _INTEGER_OPS = {"%", "<<", ">>", "&", "|", "^"}  # GLSL 1.30+
 _UNSUPPORTED_TYPES = {"uint", "uvec2", "uvec3", "uvec4", "sampler1D", "sampler1DShadow", "sampler2DShadow"}
+# Expressions that continue a left-deep chain; see ``_Checker.expr``.
+_CHAIN_LINKS = (A.Binary, A.Field, A.Index)
+# The symbol kind an unsupported interface block's names get, by the block's storage qualifier.
+_BLOCK_SYMBOL_KIND = {"uniform": "uniform", "in": "input", "varying": "input", "out": "output"}
 _KNOWN_LAYOUTS = {"location", "index", "origin_upper_left", "pixel_center_integer"}
 # The texture functions the constant folder must never treat as constant expressions.
 _NON_CONSTANT_BUILTINS = {n for n in BUILTIN_FUNCTIONS if n.startswith(("texture", "texel", "dFd", "fwidth", "noise"))}
@@ -182,6 +186,8 @@ class _Checker:
             return self._precision_decl(decl)
         if isinstance(decl, A.QualifierDecl):
             return self._qualifier_decl(decl)
+        if isinstance(decl, A.InterfaceBlock):
+            return self._interface_block(decl)
         self.error(decl.span, f"unsupported declaration {type(decl).__name__}")
         return decl
 
@@ -401,6 +407,18 @@ class _Checker:
             if not isinstance(self.lookup(name), Symbol):
                 self.error(decl.span, f"'{name}': undeclared identifier", "E-undeclared")
         return decl
+
+    def _interface_block(self, block: A.InterfaceBlock) -> A.InterfaceBlock:
+        """The parser already reported the block as unsupported; its names get the error type, so
+        ``b.v`` (or ``v`` for a block without an instance name) adds no further message."""
+        kind = _BLOCK_SYMBOL_KIND.get(block.qualifiers.storage or "uniform", "global")
+        if block.instance is not None:
+            names = [(block.instance, block.span)]
+        else:
+            names = [(d.name, d.span) for member in block.members for d in member.declarators]
+        for name, span in names:
+            self.declare(name, Symbol(name, kind, ERROR, span), span)
+        return block
 
     def _require_desktop(self, version: int, span: Span, what: str, es_ok: bool = False) -> bool:
         """Error unless desktop GLSL >= ``version`` (or ES when ``es_ok``)."""
@@ -650,16 +668,26 @@ class _Checker:
             return replace(s, decl=self._var_decl(d, is_global=False))
         if isinstance(d, A.StructDecl):
             return replace(s, decl=self._struct_decl(d)[1])
+        if isinstance(d, A.InterfaceBlock):
+            return replace(s, decl=self._interface_block(d))
         return replace(s, decl=self._precision_decl(d))
 
     def _stmt_ExprStmt(self, s: A.ExprStmt) -> A.ExprStmt:
         return s if s.expr is None else replace(s, expr=self.expr(s.expr))
 
     def _stmt_If(self, s: A.If) -> A.If:
-        cond = self.condition(s.cond, "if")
-        then = self._nested(s.then)
-        otherwise = self._nested(s.otherwise) if s.otherwise is not None else None
-        return replace(s, cond=cond, then=then, otherwise=otherwise)
+        """An ``if / else if / ... / else`` chain is checked link by link in a loop, so its length
+        costs no recursion.  An ``else if`` needs no scope of its own: an ``if`` declares nothing."""
+        links: list[tuple[A.If, A.Expr, A.Stmt]] = []
+        while True:
+            links.append((s, self.condition(s.cond, "if"), self._nested(s.then)))
+            if not isinstance(s.otherwise, A.If):
+                break
+            s = s.otherwise
+        typed = self._nested(s.otherwise) if s.otherwise is not None else None
+        for link, cond, then in reversed(links):
+            typed = replace(link, cond=cond, then=then, otherwise=typed)
+        return typed
 
     def _nested(self, s: A.Stmt) -> A.Stmt:
         """A sub-statement that is not a block still gets its own scope (``if (c) float x;``)."""
@@ -774,8 +802,17 @@ class _Checker:
 
     # -- expressions ----------------------------------------------------
     def expr(self, e: A.Expr) -> A.Expr:
+        """``e`` typed.  A left-deep chain (``a + b + c``, ``s.a.b``, ``m[i][j]``) is typed from its
+        innermost link outwards in a loop, so only real nesting costs recursion depth."""
+        links = []
+        while isinstance(e, _CHAIN_LINKS):
+            links.append(e)
+            e = _chain_base(e)
         method: Callable = getattr(self, f"_expr_{type(e).__name__}")
-        return method(e)
+        typed = method(e)
+        for link in reversed(links):
+            typed = getattr(self, f"_link_{type(link).__name__}")(link, typed)
+        return typed
 
     def _expr_IntLit(self, e: A.IntLit) -> A.Expr:
         return replace(e, ty=INT)
@@ -839,8 +876,8 @@ class _Checker:
         self.require_lvalue(operand, f"'{op}'")
         return operand.ty
 
-    def _expr_Binary(self, e: A.Binary) -> A.Expr:
-        left, right = self.expr(e.left), self.expr(e.right)
+    def _link_Binary(self, e: A.Binary, left: A.Expr) -> A.Expr:
+        right = self.expr(e.right)
         if is_error(left.ty) or is_error(right.ty):
             return replace(e, left=left, right=right, ty=ERROR)
         at_op = e.op_span or e.span
@@ -923,8 +960,7 @@ class _Checker:
         items = tuple(self.expr(x) for x in e.items)
         return replace(e, items=items, ty=items[-1].ty if items else VOID)
 
-    def _expr_Field(self, e: A.Field) -> A.Expr:
-        base = self.expr(e.base)
+    def _link_Field(self, e: A.Field, base: A.Expr) -> A.Expr:
         t = base.ty
         if is_error(t):
             return replace(e, base=base, ty=ERROR)
@@ -944,8 +980,8 @@ class _Checker:
         self.error(e.name_span or e.span, f"'.{e.name}': cannot select a field or swizzle of '{t}'", "E-field")
         return replace(e, base=base, ty=ERROR)
 
-    def _expr_Index(self, e: A.Index) -> A.Expr:
-        base, index = self.expr(e.base), self.expr(e.index)
+    def _link_Index(self, e: A.Index, base: A.Expr) -> A.Expr:
+        index = self.expr(e.index)
         t = base.ty
         if is_error(t) or is_error(index.ty):
             return replace(e, base=base, index=index, ty=ERROR)
@@ -1151,18 +1187,19 @@ class _Checker:
 
     def lvalue_problem(self, e: A.Expr) -> str | None:
         """Why ``e`` cannot be assigned to, or None; records writes to built-in outputs."""
-        if is_error(e.ty):
-            return None
-        if isinstance(e, A.Name):
-            return self._symbol_lvalue_problem(e.ref, e.span)
-        if isinstance(e, A.Field):
-            if e.swizzle is not None and len(set(e.swizzle)) != len(e.swizzle):
-                twice = next(ch for ch in e.name if e.name.count(ch) > 1)
-                return f"cannot assign to swizzle '.{e.name}' with repeated components (duplicate '{twice}')"
-            return self.lvalue_problem(e.base)
-        if isinstance(e, A.Index):
-            return self.lvalue_problem(e.base)
-        return "assignment target is not an l-value"
+        while not is_error(e.ty):
+            if isinstance(e, A.Name):
+                return self._symbol_lvalue_problem(e.ref, e.span)
+            if isinstance(e, A.Field):
+                if e.swizzle is not None and len(set(e.swizzle)) != len(e.swizzle):
+                    twice = next(ch for ch in e.name if e.name.count(ch) > 1)
+                    return f"cannot assign to swizzle '.{e.name}' with repeated components (duplicate '{twice}')"
+                e = e.base
+            elif isinstance(e, A.Index):
+                e = e.base
+            else:
+                return "assignment target is not an l-value"
+        return None
 
     def _symbol_lvalue_problem(self, sym: Symbol | None, span: Span) -> str | None:
         if sym is None:
@@ -1234,8 +1271,12 @@ def _always_returns(s: A.Stmt | None) -> bool:
         return True
     if isinstance(s, A.Block):
         return any(_always_returns(x) for x in s.stmts)
-    if isinstance(s, A.If):
-        return _always_returns(s.then) and _always_returns(s.otherwise)
+    while isinstance(s, A.If):  # an else-if chain, link by link
+        if not _always_returns(s.then):
+            return False
+        s = s.otherwise
+        if not isinstance(s, A.If):
+            return _always_returns(s)
     if isinstance(s, A.DoWhile):
         return _always_returns(s.body)
     if isinstance(s, (A.For, A.While)):
@@ -1260,32 +1301,33 @@ def _returns_before_break(stmts: tuple[A.Stmt, ...]) -> bool:
 
 
 def _has_break(s: A.Stmt | None) -> bool:
+    while isinstance(s, A.If):  # an else-if chain, link by link
+        if _has_break(s.then):
+            return True
+        s = s.otherwise
     if isinstance(s, A.Break):
         return True
     if isinstance(s, A.Block):
         return any(_has_break(x) for x in s.stmts)
-    if isinstance(s, A.If):
-        return _has_break(s.then) or _has_break(s.otherwise)
     return False  # a break inside a nested loop leaves only that loop
 
 
 # ---------------------------------------------------------------- constant expressions
 def is_constant(e: A.Expr) -> bool:
     """Whether a *typed* expression is a GLSL constant expression (section 4.3.3)."""
+    while isinstance(e, _CHAIN_LINKS):  # left-deep chains in a loop, like ``_Checker.expr``
+        operand = e.right if isinstance(e, A.Binary) else e.index if isinstance(e, A.Index) else None
+        if operand is not None and not is_constant(operand):
+            return False
+        e = _chain_base(e)
     if isinstance(e, (A.IntLit, A.FloatLit, A.BoolLit)):
         return True
     if isinstance(e, A.Name):
         return e.ref is not None and (e.ref.kind == "const" or (e.ref.kind == "builtin" and e.ref.const_value is not None))
     if isinstance(e, A.Unary):
         return e.op not in ("++", "--") and is_constant(e.operand)
-    if isinstance(e, A.Binary):
-        return is_constant(e.left) and is_constant(e.right)
     if isinstance(e, A.Ternary):
         return is_constant(e.cond) and is_constant(e.then) and is_constant(e.otherwise)
-    if isinstance(e, A.Field):
-        return is_constant(e.base)
-    if isinstance(e, A.Index):
-        return is_constant(e.base) and is_constant(e.index)
     if isinstance(e, A.Call):
         if e.ref is None or e.ref.kind == "user" or e.callee in _NON_CONSTANT_BUILTINS:
             return False
@@ -1330,6 +1372,37 @@ def _flat(value: Any) -> list:
 
 
 def _fold(e: A.Expr) -> Any:
+    """Left-deep chains fold from the innermost link outwards in a loop (no recursion per link)."""
+    links = []
+    while isinstance(e, _CHAIN_LINKS):
+        links.append(e)
+        e = _chain_base(e)
+    value = _fold_leaf(e)
+    for link in reversed(links):
+        value = _fold_link(link, value)
+    return value
+
+
+def _chain_base(e: A.Expr) -> A.Expr:
+    """The operand a chain link continues: the left operand of ``a + b``, the base of ``a.b`` and ``a[i]``."""
+    return e.left if isinstance(e, A.Binary) else e.base
+
+
+def _fold_link(e: A.Expr, inner: Any) -> Any:
+    if isinstance(e, A.Binary):
+        return _fold_binary(e.op, inner, e.left.ty, _fold(e.right), e.right.ty, e.ty)
+    if isinstance(e, A.Field):
+        return _fold_field(e, inner)
+    index = _fold(e.index)
+    if inner is None or index is None:
+        return None
+    if e.base.ty.is_matrix:
+        rows = e.base.ty.rows
+        return _pack(_flat(inner)[index * rows:(index + 1) * rows], e.ty)
+    return _flat(inner)[index]
+
+
+def _fold_leaf(e: A.Expr) -> Any:
     if isinstance(e, (A.IntLit, A.BoolLit)):
         return e.value
     if isinstance(e, A.FloatLit):
@@ -1338,21 +1411,9 @@ def _fold(e: A.Expr) -> Any:
         return e.ref.const_value
     if isinstance(e, A.Unary):
         return _fold_unary(e.op, _fold(e.operand), e.ty)
-    if isinstance(e, A.Binary):
-        return _fold_binary(e.op, _fold(e.left), e.left.ty, _fold(e.right), e.right.ty, e.ty)
     if isinstance(e, A.Ternary):
         cond = _fold(e.cond)
         return None if cond is None else _fold(e.then if cond else e.otherwise)
-    if isinstance(e, A.Field):
-        return _fold_field(e, _fold(e.base))
-    if isinstance(e, A.Index):
-        base, index = _fold(e.base), _fold(e.index)
-        if base is None or index is None:
-            return None
-        if e.base.ty.is_matrix:
-            rows = e.base.ty.rows
-            return _pack(_flat(base)[index * rows:(index + 1) * rows], e.ty)
-        return _flat(base)[index]
     if isinstance(e, A.Call):
         args = [_fold(a) for a in e.args]
         if any(a is None for a in args):

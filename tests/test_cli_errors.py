@@ -394,26 +394,18 @@ def test_no_traceback_as_a_real_process(tmp_path):
 
 
 # ---------------------------------------------------------------- bugs in modules owned by others
-@pytest.mark.xfail(strict=True, reason="parse.py: a flat chain 'a + b + ... ' of 500 terms is reported as "
-                   "'nested too deeply' (the left-deep tree is built/transformed recursively); build binary "
-                   "operator chains iteratively in the transformer so only real nesting hits the depth limit")
 def test_a_long_flat_sum_parses(tmp_path, capsys):
     text = "void main() { float x = " + " + ".join(["1.0"] * 500) + "; gl_FragColor = vec4(x); }\n"
     code, _, err = smcheck(capsys, "parse", shader(tmp_path, text))
     assert code == 0, err
 
 
-@pytest.mark.xfail(strict=True, reason="parse.py: an 'in Name { ... } x;' block is reported as \"interface blocks "
-                   "('uniform Name { ... };')\"; word the message with the block's own qualifier (in/out/uniform)")
 def test_input_block_message_names_in(tmp_path, capsys):
     text = "#version 330\nin V { vec2 uv; } v;\nout vec4 c;\nvoid main() { c = vec4(v.uv, 0.0, 1.0); }\n"
     code, _, err = smcheck(capsys, "parse", shader(tmp_path, text))
     assert code == 1 and "('in Name {" in err
 
 
-@pytest.mark.xfail(strict=True, reason="parse.py/typecheck.py: after 'interface blocks are not supported' the block's "
-                   "instance name is not declared, so every use adds \"'b': undeclared identifier\"; declare the instance "
-                   "(as an error-typed symbol) so one unsupported block gives one error")
 def test_unsupported_block_gives_one_error(tmp_path, capsys):
     text = "#version 330\nout vec4 c;\nuniform B { vec4 v; } b;\nvoid main() { c = b.v; }\n"
     code, _, err = smcheck(capsys, "parse", shader(tmp_path, text))

@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 
 from smcheck import glsl_ast as A
 from smcheck.diagnostics import DiagnosticSink, Span
-from smcheck.parse import glsl_parser, parse
+from smcheck.parse import MAX_NESTING, glsl_parser, parse
 from smcheck.preprocess import PreprocessedSource
 
 GOLDEN_AST = Path(__file__).parent / "golden" / "ast"
@@ -316,6 +316,8 @@ def test_keyword_prefixes_are_identifiers():
         ("void main() { uniform float a; }", "1:15: error: 'uniform' variables must be declared at global scope"),
         ("void main() { invariant a; }", "1:15: error: qualifier-only declarations are only allowed at global scope"),
         ("uniform Block { vec4 a; } b;", "1:1: error: interface blocks ('uniform Name { ... };') are not supported by smcheck"),
+        ("in V { vec2 uv; } v;", "1:1: error: interface blocks ('in Name { ... };') are not supported by smcheck"),
+        ("layout(std140) out O { vec4 c; };", "1:1: error: interface blocks ('out Name { ... };') are not supported by smcheck"),
         ("struct S { };", "1:1: error: a struct must have at least one member"),
     ],
 )
@@ -630,6 +632,61 @@ def test_absurd_nesting_is_a_diagnostic_not_a_crash():
     unit, sink = run("float a = " + "-" * 5000 + "1.0;")
     assert unit is None and [d.code for d in sink.errors] == ["E-nesting"]
     assert parse_ok("float a = " + "(" * 200 + "1.0" + ")" * 200 + ";").decls[0].declarators[0].init.value == 1.0
+
+
+def test_nesting_error_points_at_the_deep_part():
+    (error,) = errors("float a = 1.0;\nfloat b = " + "-(" * 300 + "1.0" + ")" * 300 + ";")
+    assert error.startswith("t.frag:2:") and f"more than {MAX_NESTING} levels" in error
+    assert parse_ok("float a = " + "-(" * 100 + "1.0" + ")" * 100 + ";")  # deep, but within the limit
+
+
+def _left_spine(node, attribute: str) -> list:
+    """The nodes of a left-deep chain, outermost first, followed by its innermost operand."""
+    spine = [node]
+    while isinstance(spine[-1], (A.Binary, A.Field, A.Index)):
+        spine.append(getattr(spine[-1], attribute))
+    return spine
+
+
+def test_a_long_flat_sum_is_a_chain_not_nesting():
+    terms = [f"x{i}" for i in range(2000)]
+    spine = _left_spine(expr(" + ".join(terms)), "left")
+    assert [b.right.name for b in spine[:-1]] == terms[:0:-1]  # left-associative: ((x0 + x1) + x2) ...
+    assert spine[-1].name == "x0" and {b.op for b in spine[:-1]} == {"+"}
+    lines = A.dump(spine[0]).splitlines()  # the dump copes with the depth too
+    assert len(lines) == 1999 + 2000 and lines[-1] == "  right: Name name='x1999'"
+
+
+def test_long_field_and_index_chains_are_chains():
+    fields = _left_spine(expr("s" + ".a" * 600), "base")
+    assert len(fields) == 601 and fields[-1].name == "s"
+    indices = _left_spine(expr("m" + "[1]" * 600), "base")
+    assert len(indices) == 601 and all(i.index.value == 1 for i in indices[:-1])
+
+
+def test_long_argument_lists_and_sequences():
+    call = expr("f(" + ", ".join(["1.0"] * 600) + ")")
+    assert isinstance(call, A.Call) and len(call.args) == 600
+    (stmt,) = body("x = 1.0" + ", x = 1.0" * 600 + ";")
+    assert isinstance(stmt.expr, A.Sequence) and len(stmt.expr.items) == 601
+
+
+def test_a_long_else_if_chain_is_a_chain():
+    (stmt,) = body(" else ".join(f"if (u > {i}.0) x = {i}.0;" for i in range(600)) + " else x = -1.0;")
+    links = 0
+    while isinstance(stmt, A.If):
+        assert stmt.cond.right.value == links
+        stmt, links = stmt.otherwise, links + 1
+    assert links == 600 and isinstance(stmt, A.ExprStmt)
+
+
+def test_interface_block_node_keeps_its_names():
+    unit, sink = run("uniform B { vec4 v; float w, z; } b;\nin V { vec2 uv; };", version=330)
+    assert len(sink.errors) == 2
+    named, anonymous = unit.decls
+    assert isinstance(named, A.InterfaceBlock) and (named.qualifiers.storage, named.block_name, named.instance) == ("uniform", "B", "b")
+    assert [d.name for m in named.members for d in m.declarators] == ["v", "w", "z"]
+    assert anonymous.instance is None and anonymous.qualifiers.storage == "in"
 
 
 def test_syntax_error_result_is_none_but_semantic_problems_keep_the_unit():

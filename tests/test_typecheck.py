@@ -563,6 +563,52 @@ def test_hand_built_ast_is_checked():
     assert str(binary.ty) == "vec4" and binary.left.ref.kind == "builtin"
 
 
+@pytest.mark.parametrize("header, body, message", [
+    ("out vec4 c;\nuniform B { vec4 v; } b;", "c = b.v;", "interface blocks ('uniform Name"),
+    ("out vec4 c;\nlayout(std140) uniform B { vec4 v; float w; };", "c = v * w;", "interface blocks ('uniform Name"),
+    ("in V { vec2 uv; } v;\nout vec4 c;", "c = vec4(v.uv, 0.0, 1.0);", "interface blocks ('in Name"),
+    ("out O { vec4 c; };", "c = vec4(1.0); c.x = 0.5;", "interface blocks ('out Name"),
+    ("out vec4 c;", "uniform B { vec4 v; } b; c = b.v;", "interface blocks ('uniform Name"),
+])
+def test_an_unsupported_interface_block_gives_one_error(header, body, message):
+    """Its names are declared with the error type, so their uses add no 'undeclared identifier'."""
+    (only,) = errors(main_body(body, header, version="#version 330"))
+    assert only.startswith(message)
+
+
+def test_an_interface_block_name_still_clashes():
+    assert errors(main_body("gl_FragColor = vec4(1.0);", "uniform B { vec4 v; } b;\nfloat b;"))[1:] == [
+        "'b': redefinition"]
+
+
+# ---------------------------------------------------------------- long chains (no recursion per link)
+def test_a_long_sum_is_typed_and_folded():
+    unit = compile_ok(main_body("gl_FragColor = vec4(k + x);",
+                                "const float k = " + " + ".join(["1.0"] * 3000) + ";\nuniform float x;"))
+    k = unit.decls[0].declarators[0]  # not declarator(): its tree walk recurses along the chain
+    assert k.name == "k" and k.ref.const_value == 3000.0
+
+
+def test_long_swizzle_and_index_chains_are_typed():
+    unit = compile_ok(main_body("vec4 v = m[0]" + ".wzyx" * 1500 + ";\nfloat f = v" + ".xy" * 1500 + ".y;\n"
+                                "gl_FragColor = v * f;", "const mat4 m = mat4(1.0);"))
+    v, f = (stmt.decl.declarators[0] for stmt in unit.decls[-1].body.stmts[:2])
+    assert str(v.init.ty) == "vec4" and v.init.swizzle == (3, 2, 1, 0) and f.init.ty == FLOAT
+
+
+def test_long_lvalue_chains_are_checked():
+    assert errors(main_body("vec4 v = vec4(1.0);\nv" + ".xyzw" * 1500 + ".xx = vec2(0.0);")) == [
+        "cannot assign to swizzle '.xx' with repeated components (duplicate 'x')"]
+    assert errors(main_body("u" + ".xyzw" * 1500 + " = vec4(0.0);", "uniform vec4 u;")) == [
+        "cannot assign to uniform 'u' (read-only)"]
+
+
+@pytest.mark.parametrize("last, expected", [("else return -1.0;", []), ("", ["'g': not all paths return a value"])])
+def test_a_long_else_if_chain_is_checked(last, expected):
+    chain = " else ".join(f"if (u > {i}.0) {{ float t = {i}.0; return t; }}" for i in range(1500))
+    assert errors(f"uniform float u;\nfloat g() {{ {chain} {last} }}\nvoid main() {{ gl_FragColor = vec4(g()); }}\n") == expected
+
+
 # ---------------------------------------------------------------- technique shaders
 NORMAL_MAPPING = """#version 120
 uniform sampler2D colorMap;
