@@ -861,3 +861,24 @@ def test_skipping_passes_that_changed_nothing_gives_the_same_ir_as_running_them_
             continue
         texts.append(ir.format_program(program, stable=True))
     assert texts[0] == texts[1]
+
+
+def test_ifconvert_stays_linear_on_long_else_if_chains():
+    """Each If's shadow locals are private to it: an enclosing If must not merge them again
+    (that doubled the code per level, 2^n instructions for an n-link else-if chain)."""
+    from smcheck.frontend import compile_source
+    from smcheck.ir import instructions
+    from smcheck.lower import lower_program
+    from smcheck.passes import ifconvert
+
+    def chain(n: int) -> int:
+        arms = "\n".join(f"  {'if' if i == 0 else 'else if'} (uv.x < {(i + 1) / (n + 1):.4f}) c = vec3({i}.0, k, 1.0);"
+                         for i in range(n))
+        src = f"uniform float k; varying vec2 uv;\nvoid main() {{ vec3 c = vec3(0.0);\n{arms}\n  else c = vec3(k);\n  gl_FragColor = vec4(c, 1.0); }}"
+        result = compile_source(src, "chain.frag")
+        program = lower_program(result.unit, "chain.frag")
+        ifconvert.run(program, context_for("ps_2_0"))
+        return sum(1 for _ in instructions(program.body))
+
+    small, large = chain(6), chain(12)
+    assert large < 3 * small, (small, large)  # linear: twice the arms, about twice the code

@@ -29,17 +29,20 @@ NAME = "ifconvert"
 
 
 def run(program: ir.Program, ctx: PassContext) -> bool:
-    return _convert_block(program.body, ctx, program)
+    return _convert_block(program.body, ctx, program, set())
 
 
-def _convert_block(block: Block, ctx: PassContext, program: ir.Program) -> bool:
+def _convert_block(block: Block, ctx: PassContext, program: ir.Program, shadows: set[Local]) -> bool:
+    """``shadows`` collects the shadow locals made so far: each is dead after its own If's join,
+    so an enclosing If must not merge it again (that doubled the locals per nesting level and
+    made an else-if chain exponential)."""
     changed = False
     items: list = []
     for item in block.items:
         for child in child_blocks(item):  # innermost Ifs first
-            changed |= _convert_block(child, ctx, program)
+            changed |= _convert_block(child, ctx, program, shadows)
         if isinstance(item, If) and _convertible(item, ctx):
-            items += _flatten(item, program)
+            items += _flatten(item, program, shadows)
             changed = True
             continue
         items.append(item)
@@ -56,12 +59,13 @@ def _convertible(item: If, ctx: PassContext) -> bool:
     return True
 
 
-def _flatten(item: If, program: ir.Program) -> list:
+def _flatten(item: If, program: ir.Program, made: set[Local]) -> list:
     """The If as straight code: both sides on shadows, then one select per written local."""
-    then_writes, else_writes = _plain_writes(item.then), _plain_writes(item.otherwise)
+    then_writes, else_writes = _plain_writes(item.then, made), _plain_writes(item.otherwise, made)
     out: list = []
     then_shadows = _shadows(then_writes, "then", program, out, item.span)
     else_shadows = _shadows(else_writes, "else", program, out, item.span)
+    made.update(then_shadows.values(), else_shadows.values())
     out += _predicate(_rename(item.then.items, then_shadows), item.cond, True)
     out += _predicate(_rename(item.otherwise.items, else_shadows), item.cond, False)
     for local in sorted(set(then_writes) | set(else_writes), key=lambda l: l.id):
@@ -74,12 +78,13 @@ def _flatten(item: If, program: ir.Program) -> list:
     return out
 
 
-def _plain_writes(block: Block) -> dict[Local, set[int]]:
-    """Non-array locals stored in ``block`` -> the components stored."""
+def _plain_writes(block: Block, private: set[Local]) -> dict[Local, set[int]]:
+    """Non-array locals stored in ``block`` -> the components stored (not the ``private`` shadows
+    of Ifs already converted inside it)."""
     writes: dict[Local, set[int]] = {}
     for inst in ir.instructions(block):
         local = inst.attrs.get("local") if inst.op == "store" else None
-        if local is not None and local.array is None:
+        if local is not None and local.array is None and local not in private:
             writes.setdefault(local, set()).update(inst.attrs.get("mask") or range(local.width))
     return writes
 
