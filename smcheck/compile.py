@@ -12,11 +12,14 @@ passes, with Values and Locals numbered by first appearance (``format_program(st
 
 from __future__ import annotations
 
+import sys
+from contextlib import contextmanager
+
 from pathlib import Path
 from typing import Mapping
 
 from . import ir
-from .diagnostics import SmcheckError
+from .diagnostics import SmcheckError, Span
 
 
 def compile_program(
@@ -43,10 +46,31 @@ def compile_program(
     if unit is None or getattr(frontend_result, "ok", True) is False:
         sink = getattr(frontend_result, "sink", None)
         raise SmcheckError(sink.errors if sink is not None else [])
-    program = lower_program(unit, filename)
-    check_program(program, after="lower")
-    ctx = passes.context_for(profile, constants)
-    return passes.run_pipeline(program, ctx, check=check_each_pass)
+    with _deep_recursion(filename):
+        program = lower_program(unit, filename)
+        check_program(program, after="lower")
+        ctx = passes.context_for(profile, constants)
+        return passes.run_pipeline(program, ctx, check=check_each_pass)
+
+
+#: Python frames the lowering may use: it recurses along expression chains (a 500-term sum is
+#: ~1500 frames); the front end already refuses real nesting deeper than parse.MAX_NESTING.
+RECURSION_LIMIT = 20_000
+
+
+@contextmanager
+def _deep_recursion(filename: str):
+    """Let the lowering follow long chains; a chain too long even for that is a user error."""
+    previous = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(previous, RECURSION_LIMIT))
+    try:
+        yield
+    except RecursionError:
+        raise SmcheckError.at(Span(filename, 1, 1), "shader too long for smcheck's lowering: an expression or "
+                              "else-if chain has thousands of links; split it into statements",
+                              "E-nesting") from None
+    finally:
+        sys.setrecursionlimit(previous)
 
 
 def format_ir(

@@ -420,3 +420,12 @@ def test_huge_local_array_is_refused_quickly(tmp_path):
     except subprocess.TimeoutExpired:
         pytest.fail("budget did not finish in 10 s")
     assert done.returncode == 1 and f"{path}:2:" in done.stderr
+
+
+def test_a_long_flat_expression_is_counted_not_an_internal_error(tmp_path, capsys):
+    """Lowering follows a 3000-term sum (the front end only limits real nesting)."""
+    shader = tmp_path / "sum.frag"
+    shader.write_text("varying vec2 uv; void main() { float x = " + " + ".join(["uv.x"] * 3000)
+                      + "; gl_FragColor = vec4(x); }\n")
+    code, out, err = smcheck(capsys, "budget", "--profile", "ps_3_0", shader)
+    assert code == 1 and "too many instruction slots in total: 2999 > 512" in err and "internal" not in err
