@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import pytest
 
+import irbuild
+from irbuild import swz
 from smcheck import ir
 from smcheck.cost import count, fits
 from smcheck.diagnostics import Span
@@ -18,71 +20,9 @@ from smcheck.regalloc import allocate
 FILE = "shader.frag"
 
 
-class Builder:
-    """Builds IR the way the lowering does, one source line per instruction unless told."""
-
-    def __init__(self) -> None:
-        self.program = ir.Program(ir.Block(), file=FILE)
-        self.blocks = [self.program.body]
-        self.line = 1
-
-    def emit(self, op, *args, width=None, line=None, sat=False, **attrs):
-        srcs = tuple(a if isinstance(a, ir.Src) else (ir.const(a) if isinstance(a, (int, float)) else ir.Src(a)) for a in args)
-        result = ir.Value(width) if width else None
-        span = Span(FILE, line if line is not None else self.line, 1)
-        self.blocks[-1].items.append(ir.Inst(op, srcs, result, sat=sat, attrs=attrs, span=span))
-        self.line += 1
-        return result
-
-    def input(self, name, width, builtin=None):
-        self.program.inputs[name] = ir.InputInfo(name, width, builtin)
-        return self.emit("input", width=width, name=name)
-
-    def uniform(self, name, width, registers=1):
-        self.program.uniforms[name] = ir.UniformInfo(name, width, registers)
-        return self.emit("uniform", width=width, name=name, register=0)
-
-    def tex(self, sampler, *coords, op="texld", line=None):
-        self.program.samplers.setdefault(sampler, ir.SamplerInfo(sampler, "2d"))
-        return self.emit(op, *coords, width=4, sampler=sampler, dim="2d", line=line)
-
-    def output(self, value, target="color0"):
-        self.program.outputs[target] = 4
-        self.emit("output", value, target=target)
-
-    def local(self, name, width):
-        local = ir.Local(name, width)
-        self.program.locals.append(local)
-        return local
-
-    def loop(self, trip_count=None, max_trips=None):
-        node = ir.Loop(ir.Block(), trip_count=trip_count, max_trips=max_trips, span=Span(FILE, self.line, 1))
-        self.blocks[-1].items.append(node)
-        return _Nested(self, node.body)
-
-    def if_(self, cond):
-        node = ir.If(ir.Src(cond), ir.Block(), span=Span(FILE, self.line, 1))
-        self.blocks[-1].items.append(node)
-        return _Nested(self, node.then)
-
-    def break_if(self, cond):
-        with self.if_(cond):
-            self.blocks[-1].items.append(ir.Break(span=Span(FILE, self.line, 1)))
-
-
-class _Nested:
-    def __init__(self, builder, block):
-        self.builder, self.block = builder, block
-
-    def __enter__(self):
-        self.builder.blocks.append(self.block)
-
-    def __exit__(self, *exc):
-        self.builder.blocks.pop()
-
-
-def swz(value, comps):
-    return ir.Src(value, tuple("xyzw".index(c) for c in comps))
+def Builder() -> irbuild.Builder:
+    """IR built by hand, with its spans in this file's FILE."""
+    return irbuild.Builder(FILE)
 
 
 def normal_map(fxc_order: bool = False) -> ir.Program:

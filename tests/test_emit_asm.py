@@ -15,9 +15,11 @@ from pathlib import Path
 
 import pytest
 
+import irbuild
+from irbuild import swz
 from smcheck import ir
 from smcheck.cost import count
-from smcheck.diagnostics import SmcheckError, Span
+from smcheck.diagnostics import SmcheckError
 from smcheck.emit_asm import SM2_SWIZZLES, emit_asm, legalisation_slots, listing_temps
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -25,66 +27,9 @@ VALIDATED = ROOT / "tests" / "golden" / "asm" / "validated.json"
 FILE = "hand.frag"
 
 
-class Builder:
-    """Builds IR the way the lowering does; every instruction gets its own source line."""
-
-    def __init__(self) -> None:
-        self.program = ir.Program(ir.Block(), file=FILE)
-        self.blocks = [self.program.body]
-        self.line = 1
-
-    def emit(self, op, *args, width=None, sat=False, **attrs):
-        srcs = tuple(a if isinstance(a, ir.Src) else ir.const(a) if isinstance(a, (int, float)) else ir.Src(a)
-                     for a in args)
-        result = ir.Value(width) if width else None
-        self.blocks[-1].items.append(ir.Inst(op, srcs, result, sat=sat, attrs=attrs, span=Span(FILE, self.line, 1)))
-        self.line += 1
-        return result
-
-    def input(self, name, width, builtin=None):
-        self.program.inputs[name] = ir.InputInfo(name, width, builtin)
-        return self.emit("input", width=width, name=name)
-
-    def uniform(self, name, width):
-        self.program.uniforms[name] = ir.UniformInfo(name, width)
-        return self.emit("uniform", width=width, name=name, register=0)
-
-    def tex(self, sampler, *coords, op="texld"):
-        self.program.samplers.setdefault(sampler, ir.SamplerInfo(sampler, "2d"))
-        return self.emit(op, *coords, width=4, sampler=sampler, dim="2d")
-
-    def output(self, value, target="color0"):
-        self.program.outputs[target] = 4
-        self.emit("output", value, target=target)
-
-    def local(self, name, width):
-        local = ir.Local(name, width)
-        self.program.locals.append(local)
-        return local
-
-    def loop(self, max_trips):
-        node = ir.Loop(ir.Block(), max_trips=max_trips)
-        self.blocks[-1].items.append(node)
-        return _Nested(self, node.body)
-
-    def break_if(self, cond):
-        node = ir.If(ir.Src(cond), ir.Block([ir.Break()]))
-        self.blocks[-1].items.append(node)
-
-
-class _Nested:
-    def __init__(self, builder, block):
-        self.builder, self.block = builder, block
-
-    def __enter__(self):
-        self.builder.blocks.append(self.block)
-
-    def __exit__(self, *exc):
-        self.builder.blocks.pop()
-
-
-def swz(value, comps):
-    return ir.Src(value, tuple("xyzw".index(c) for c in comps))
+def Builder() -> irbuild.Builder:
+    """IR built by hand, with its spans in this file's FILE."""
+    return irbuild.Builder(FILE)
 
 
 def normal_map() -> ir.Program:
