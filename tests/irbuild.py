@@ -75,3 +75,18 @@ class _Nested:
 
 def swz(value, comps):
     return ir.Src(value, tuple("xyzw".index(c) for c in comps))
+
+
+def op_shapes(op: str) -> list[tuple[int, ...]]:
+    """Source widths to try per op: its fixed ones, else all vec4, all scalar and a replicated scalar."""
+    from smcheck.ops import OPS
+
+    d = OPS[op]
+    if d.src_widths is not None:
+        return [d.src_widths]
+    if d.arity == -1:  # vec
+        return [(1, 3), (2, 1, 1), (2, 2)]
+    shapes = [(4,) * d.arity, (1,) * d.arity]
+    if d.arity > 1:
+        shapes.append((1,) + (4,) * (d.arity - 1))
+    return shapes

@@ -20,6 +20,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from irbuild import op_shapes
+
 from smcheck import interp, ir, sampler
 from smcheck.compare import ONE_LSB
 from smcheck.compile import compile_program
@@ -103,19 +105,6 @@ GRID_WIDTH = 32
 LANES = 512  # 32 x 16 points
 SPECIALS = (0.0, -0.0, 1.0, -1.0, 0.5, -0.5, 2.0, 1e-6, -1e-6, 100.0, float("inf"), float("-inf"))
 EVALUATED_OPS = sorted(op for op, d in OPS.items() if d.evaluate is not None)  # the arithmetic ops and vec
-
-
-def op_shapes(op: str) -> list[tuple[int, ...]]:
-    """Source widths to try: the op's fixed ones, else all vec4, all scalar and a replicated scalar."""
-    d = OPS[op]
-    if d.src_widths is not None:
-        return [d.src_widths]
-    if d.arity == -1:  # vec
-        return [(1, 3), (2, 1, 1), (2, 2)]
-    shapes = [(4,) * d.arity, (1,) * d.arity]
-    if d.arity > 1:
-        shapes.append((1,) + (4,) * (d.arity - 1))
-    return shapes
 
 
 # source modifiers to run every op with: as read, all negated (so -0 reaches the op: the points

@@ -21,6 +21,8 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
+from irbuild import op_shapes
+
 from smcheck import interp, interp_numba, ir
 from smcheck.ircheck import check_program
 from smcheck.ops import OPS, result_width
@@ -58,19 +60,6 @@ class Case:
 
 
 MODIFIERS = ("plain", "negated", "swizzled_abs", "const0", "const1")
-
-
-def op_shapes(op: str) -> list[tuple[int, ...]]:
-    """Source widths: the op's fixed ones, else all vec4, all scalar and a replicated scalar."""
-    d = OPS[op]
-    if d.src_widths is not None:
-        return [d.src_widths]
-    if d.arity == -1:  # vec
-        return [(1, 3), (2, 1, 1), (2, 2)]
-    shapes = [(4,) * d.arity, (1,) * d.arity]
-    if d.arity > 1:
-        shapes.append((1,) + (4,) * (d.arity - 1))
-    return shapes
 
 
 def all_cases() -> list[Case]:
