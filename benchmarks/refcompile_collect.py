@@ -1,27 +1,51 @@
 """Regenerate the reference-compiler golden data in tests/golden/refcompile/.
 
 Runs the project's reference compiler (Microsoft d3dcompiler_47 under Wine, driven by
-``/work/shared/reference/refcompile.sh``; see its reference-compiler.md) on every shipped shader
-and every valid corpus shader, for ps_2_0 and ps_3_0, and writes
+``../shared/reference/refcompile.sh`` relative to the repository root; see its
+reference-compiler.md) for ps_2_0 and ps_3_0 on one named set of shaders:
 
-  tests/golden/refcompile/listings/<name>.<profile>.txt   the full output, temp paths normalised
-  tests/golden/refcompile/refcompile.json                  the numbers, one entry per shader/profile
+  own        every shipped shader and every valid/unsupported corpus shader (the default), writes
+               tests/golden/refcompile/listings/<name>.<profile>.txt   the full output, temp paths normalised
+               tests/golden/refcompile/refcompile.json                  the numbers, one entry per shader/profile
+  realworld  every tests/calibration/realworld/**/*.frag, writes tests/golden/refcompile/realworld.json
+             (compact entries keyed by the path relative to the repository root; no listings)
+  generated  programs of the random generator smcheck/tools/shadergen.py, keyed "<seed>:<version>"
+             (the text is regenerated from the seed, never stored), writes
+             tests/golden/refcompile/generated.json (compact, no listings); every program is also run
+             through glslangValidator and the entry records whether it was accepted
 
 CI never runs this (it needs Wine and a Windows DLL); tests read the committed files.
 
-  python benchmarks/refcompile_collect.py                  # compile everything (about 1 s per run)
-  python benchmarks/refcompile_collect.py --from-listings  # rebuild the JSON from saved listings only
+  python benchmarks/refcompile_collect.py                          # own set (about 1.5 s per shader)
+  python benchmarks/refcompile_collect.py --from-listings          # own set: rebuild the JSON from saved listings
+  python benchmarks/refcompile_collect.py --set realworld --jobs 2 # every realworld shader, 2 in parallel
+  python benchmarks/refcompile_collect.py --set realworld --files tests/calibration/realworld/x/a.frag
+  python benchmarks/refcompile_collect.py --set generated --jobs 2 --seeds 0:1000
+  python benchmarks/refcompile_collect.py --set generated --files 17:120 18:100
   REFCOMPILE=/path/to/refcompile.sh python benchmarks/refcompile_collect.py
+
+``--files`` restricts a run to some shaders (paths for own/realworld, "<seed>:<version>" keys for
+generated) and merges their new entries into the existing JSON; without it the JSON is rewritten
+from scratch (entries of deleted shaders disappear). ``--jobs N`` runs N refcompile.sh processes at
+once (they share one Wine prefix; 2 suits a 2-core machine).
 
 Example entry (ps_2_0)::
 
     "compiled": true, "error_codes": [], "approx_total": 15, "approx_tex": 2, "approx_alu": 13,
     "alu": 13, "tex": 2, "total": 15, "temps": 3, "float_constants": 3, "instructions": 11
+
+A compact entry (realworld, generated) is one line per shader::
+
+    "17:120": {"source_sha256": "...", "glslang": true, "profiles": {"ps_2_0": {...}, "ps_3_0": {...}}}
+
+with the same per-profile numbers; a refused profile has "compiled": false, its error codes, and
+"refused_by" / "reason" (the first error line) instead of the numbers.
 """
 
 from __future__ import annotations
 
 import argparse
+import concurrent.futures
 import hashlib
 import json
 import os
@@ -35,26 +59,94 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = ROOT / "tests" / "golden" / "refcompile"
 LISTINGS = GOLDEN / "listings"
+REALWORLD = ROOT / "tests" / "calibration" / "realworld"
 PROFILES = ("ps_2_0", "ps_3_0")
-DEFAULT_REFCOMPILE = "/work/shared/reference/refcompile.sh"
+SETS = ("own", "realworld", "generated")
+#: relative to the repository root (the REFCOMPILE environment variable overrides it)
+DEFAULT_REFCOMPILE = "../shared/reference/refcompile.sh"
+REFERENCE = ("Microsoft d3dcompiler_47 10.0.26100.4654 (-O1) via refcompile.sh: GLSL -> glslang -> SPIR-V "
+             "-> spirv-cross HLSL SM3 -> D3DCompile; ps_2_0 alu/tex/total are the validator's exact counts, "
+             "approx_* the disassembler's comment line")
+#: the numbers a compact entry keeps, in this order
+COMPACT_KEYS = ("compiled", "error_codes", "refused_by", "reason", "alu", "tex", "total", "approx_total",
+                "approx_tex", "approx_alu", "temps", "float_constants", "instructions")
+#: generated set: seeds 0..999, versions in turn (seed % 4), unless --seeds says otherwise
+DEFAULT_SEEDS = "0:1000"
 
 # "(T texture, A arithmetic)" is left out when the shader has no texture instruction
-APPROX = re.compile(r"^// approximately (\d+) instruction slots used(?: \((\d+) texture, (\d+) arithmetic\))?", re.M)
+APPROX = re.compile(r"^// approximately (\d+) instruction slots used(?: \((\d+) texture, (\d+) arithmetic\))?", re.MULTILINE)
 VALIDATOR = re.compile(r"MS validator \(exact[^)]*\): alu=(\d+) tex=(\d+) total=(\d+)")
 INSTRUCTIONS = re.compile(r"instructions in the listing \(not def/dcl\): (\d+)")
 ERROR_CODE = re.compile(r"error (X\d{4})")
-ERROR_LINE = re.compile(r"^.*(?:error X\d{4}: |ERROR: ).*$", re.M)
-SHADER_VERSION = re.compile(r"^\s*(ps_\d_\w+)\s*$", re.M)
+ERROR_LINE = re.compile(r"^.*(?:error X\d{4}: |ERROR: ).*$", re.MULTILINE)
+SHADER_VERSION = re.compile(r"^\s*(ps_\d_\w+)\s*$", re.MULTILINE)
 TEMP_PATH = re.compile(r"(?:/tmp/tmp\.\w+/|Z:\\tmp\\tmp\.\w+\\)")
 
 
+# ---------------------------------------------------------------- the shader sets
+
+class Source:
+    """One shader of a set: its golden key, golden name, and where its text comes from."""
+
+    def __init__(self, key: str, name: str, path: Path | None = None, text: str | None = None):
+        self.key, self.name, self.path, self._text = key, name, path, text
+
+    def text(self) -> str:
+        return self._text if self._text is not None else self.path.read_text()
+
+    def sha256(self) -> str:
+        data = self._text.encode() if self._text is not None else self.path.read_bytes()
+        return hashlib.sha256(data).hexdigest()
+
+
 def shader_sources() -> list[tuple[str, Path]]:
-    """(golden name, path): shipped shaders first, then the valid corpus."""
+    """(golden name, path) of the own set: shipped shaders first, then the valid corpus."""
     shipped = [(f"{p.parent.name}.{p.stem}", p) for p in sorted((ROOT / "shaders").glob("ps*/*.frag"))]
     corpus = [(f"corpus.{p.stem}", p) for p in sorted((ROOT / "tests/corpus").glob("[vu]*/*.frag"))
               if p.parent.name in ("valid", "unsupported")]
     return shipped + corpus
 
+
+def realworld_sources() -> list[tuple[str, Path]]:
+    """(golden name, path) of every tests/calibration/realworld/**/*.frag."""
+    return [(str(p.relative_to(REALWORLD).with_suffix("")).replace(os.sep, "."), p)
+            for p in sorted(REALWORLD.glob("**/*.frag"))]
+
+
+def parse_seeds(spec: str) -> list[int]:
+    """'0:1000' (first:count) or '3,7,11' (a list)."""
+    if ":" in spec:
+        first, count = spec.split(":")
+        return list(range(int(first), int(first) + int(count)))
+    return [int(s) for s in spec.split(",") if s.strip()]
+
+
+def generated_key(seed: int, version: str) -> str:
+    return f"{seed}:{version}"
+
+
+def generated_sources(seeds: list[int], keys: list[str] | None = None) -> list[Source]:
+    """The generator's programs: seed s gets version VERSIONS[s % len(VERSIONS)] (or explicit keys)."""
+    sys.path.insert(0, str(ROOT))
+    from smcheck.tools import shadergen
+
+    pairs = ([(int(k.split(":")[0]), k.split(":")[1]) for k in keys] if keys is not None
+             else [(s, shadergen.version_for_seed(s)) for s in seeds])
+    return [Source(generated_key(s, v), f"gen_{s}_{v}", text=shadergen.generate(s, v)) for s, v in pairs]
+
+
+def path_sources(kind: str, files: list[str] | None) -> list[Source]:
+    listed = shader_sources() if kind == "own" else realworld_sources()
+    if files is not None:
+        wanted = {Path(f).resolve() for f in files}
+        missing = wanted - {p.resolve() for _, p in listed}
+        if missing:
+            sys.exit(f"not in the {kind} set: {', '.join(sorted(map(str, missing)))}")
+        listed = [(n, p) for n, p in listed if p.resolve() in wanted]
+    return [Source(str(p.relative_to(ROOT)), n, path=p) for n, p in listed]
+
+
+# ---------------------------------------------------------------- one refcompile.sh run
 
 def source_entry(name: str, path: Path) -> dict:
     """Golden entry head; the hash lets tests notice a shader edited without regenerating."""
@@ -107,6 +199,14 @@ def summarise(output: str, returncode: int) -> dict:
     return entry
 
 
+def compact(entry: dict) -> dict:
+    """A summarise() entry cut down for the compact sets: only the first error line is kept."""
+    out = {k: entry[k] for k in COMPACT_KEYS if k in entry}
+    if "reason" in out:
+        out["reason"] = out["reason"].splitlines()[0][:200]
+    return out
+
+
 def reference_input(path: Path, scratch: Path) -> Path:
     """The source refcompile.sh gets: the shader itself, or a copy adapted to its GLSL route.
 
@@ -120,9 +220,9 @@ def reference_input(path: Path, scratch: Path) -> Path:
     """
     text = path.read_text()
     adapted = text
-    if re.search(r"^\s*#version\s+130\b", text, re.M):
-        adapted = re.sub(r"^(\s*)#version\s+130\b", r"\1#version 330", adapted, count=1, flags=re.M)
-        adapted = re.sub(r"^out(\s+vec4\s+\w+\s*;)", r"layout(location = 0) out\1", adapted, flags=re.M)
+    if re.search(r"^\s*#version\s+130\b", text, re.MULTILINE):
+        adapted = re.sub(r"^(\s*)#version\s+130\b", r"\1#version 330", adapted, count=1, flags=re.MULTILINE)
+        adapted = re.sub(r"^out(\s+vec4\s+\w+\s*;)", r"layout(location = 0) out\1", adapted, flags=re.MULTILINE)
     adapted = re.sub(r"\btexture3D\s*\(", "texture(", adapted)
     if adapted == text:
         return path
@@ -135,41 +235,181 @@ def compile_one(refcompile: str, path: Path, profile: str) -> tuple[str, int]:
     with tempfile.TemporaryDirectory() as scratch:
         source = reference_input(path, Path(scratch))
         result = subprocess.run([refcompile, str(source), profile], capture_output=True, text=True,
-                                cwd=path.parent, timeout=300)
+                                cwd=path.parent, timeout=300, check=False)
     output = result.stdout + result.stderr
     if source != path:
         output = output.replace(str(source.parent) + "/", "<tmp>/")
     return TEMP_PATH.sub("<tmp>/", output), result.returncode
 
 
+def compile_pair(refcompile: str, path: Path) -> dict[str, tuple[str, int]]:
+    """Both profiles of one shader, the GLSL -> HLSL route taken once (compact sets only).
+
+    The ps_2_0 run keeps its intermediate files (refcompile.sh --keep); ps_3_0 then compiles the
+    kept HLSL directly, which skips the GLSL upgrade, glslang and spirv-cross (about 0.3 s a shader).
+    The listing then lacks the '// GLSL -> SPIR-V' line, which the compact entries do not use.
+    """
+    results: dict[str, tuple[str, int]] = {}
+    with tempfile.TemporaryDirectory() as scratch:
+        keep = Path(scratch) / "keep"
+        wine_scratch = "Z:" + str(Path(scratch).resolve()).replace("/", "\\")
+
+        def clean(output: str) -> str:
+            output = output.replace(wine_scratch + "\\keep\\", "<tmp>/").replace(wine_scratch + "\\", "<tmp>/")
+            output = output.replace(str(keep) + "/", "<tmp>/").replace(scratch + "/", "<tmp>/")
+            return TEMP_PATH.sub("<tmp>/", output)
+
+        source = reference_input(path, Path(scratch))
+        first = subprocess.run([refcompile, "--keep", str(keep), str(source), PROFILES[0]],
+                               capture_output=True, text=True, cwd=path.parent, timeout=300, check=False)
+        results[PROFILES[0]] = (clean(first.stdout + first.stderr), first.returncode)
+        hlsl = keep / f"{source.stem}.hlsl"
+        for profile in PROFILES[1:]:
+            argv = [refcompile, str(hlsl), profile] if hlsl.exists() else [refcompile, str(source), profile]
+            run = subprocess.run(argv, capture_output=True, text=True, cwd=path.parent, timeout=300, check=False)
+            results[profile] = (clean(run.stdout + run.stderr), run.returncode)
+    return results
+
+
+def glslang_accepts(path: Path) -> bool:
+    """glslangValidator's verdict on the program as written (its own #version, stage from .frag)."""
+    result = subprocess.run(["glslangValidator", str(path)], capture_output=True, text=True, timeout=60, check=False)
+    return result.returncode == 0
+
+
+def resolve_refcompile() -> str:
+    refcompile = os.environ.get("REFCOMPILE")
+    path = Path(refcompile) if refcompile else ROOT / DEFAULT_REFCOMPILE
+    if not path.exists():
+        sys.exit(f"{path}: not found (set REFCOMPILE)")
+    return str(path.resolve())
+
+
+# ---------------------------------------------------------------- running a set
+
+def run_all(refcompile: str, sources: list[Source], jobs: int, scratch: Path, check_glslang: bool,
+            on_result=None, shared_hlsl: bool = False) -> tuple[dict, dict, float]:
+    """Compile every source for every profile, `jobs` at a time (shared_hlsl: see compile_pair).
+
+    Returns ({key: {profile: (output, returncode)}}, {key: glslang verdict}, wall seconds).
+    Sources without a file on disk (generated ones) are written into `scratch` first.
+    """
+    paths: dict[str, Path] = {}
+    for i, src in enumerate(sources):
+        if src.path is not None:
+            paths[src.key] = src.path
+        else:
+            sub = scratch / f"{i:05d}"
+            sub.mkdir()
+            paths[src.key] = sub / f"{src.name}.frag"
+            paths[src.key].write_text(src.text())
+    results: dict[str, dict] = {src.key: {} for src in sources}
+    glslang: dict[str, bool] = {}
+    start = time.perf_counter()
+    done = 0
+    total = len(sources) * len(PROFILES)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        if shared_hlsl:
+            futures = {pool.submit(compile_pair, refcompile, paths[src.key]): (src, None) for src in sources}
+        else:
+            futures = {pool.submit(compile_one, refcompile, paths[src.key], profile): (src, profile)
+                       for src in sources for profile in PROFILES}
+        if check_glslang:
+            for src in sources:
+                glslang[src.key] = glslang_accepts(paths[src.key])
+        for future in concurrent.futures.as_completed(futures):
+            src, profile = futures[future]
+            pairs = future.result() if profile is None else {profile: future.result()}
+            for profile, (output, returncode) in pairs.items():
+                results[src.key][profile] = (output, returncode)
+                done += 1
+                if on_result:
+                    on_result(src, profile, output, returncode)
+                print(f"[{done:5d}/{total}] {src.name:40s} {profile}: "
+                      f"{'ok' if returncode == 0 else 'refused'}", flush=True)
+    elapsed = time.perf_counter() - start
+    print(f"refcompile.sh: {total} runs over {len(sources)} shaders in {elapsed:.1f} s with {jobs} job(s) "
+          f"({elapsed / max(total, 1):.2f} s per run)", flush=True)
+    return results, glslang, elapsed
+
+
 def write_json(shaders: dict) -> None:
-    document = {
-        "generator": "benchmarks/refcompile_collect.py",
-        "reference": "Microsoft d3dcompiler_47 10.0.26100.4654 (-O1) via refcompile.sh: GLSL -> glslang "
-                     "-> SPIR-V -> spirv-cross HLSL SM3 -> D3DCompile; ps_2_0 alu/tex/total are the "
-                     "validator's exact counts, approx_* the disassembler's comment line",
-        "shaders": shaders,
-    }
+    """The own set's refcompile.json (one field per line, as it always was)."""
+    document = {"generator": "benchmarks/refcompile_collect.py", "reference": REFERENCE, "shaders": shaders}
     (GOLDEN / "refcompile.json").write_text(json.dumps(document, indent=1, sort_keys=False) + "\n")
 
 
-def collect(refcompile: str) -> dict:
+def write_compact(path: Path, head: dict, shaders: dict) -> None:
+    """A compact golden: the head fields, then one line per shader."""
+    lines = ["{"]
+    for key, value in head.items():
+        lines.append(f" {json.dumps(key)}: {json.dumps(value)},")
+    lines.append(' "shaders": {')
+    items = list(shaders.items())
+    for i, (key, entry) in enumerate(items):
+        comma = "," if i + 1 < len(items) else ""
+        lines.append(f"  {json.dumps(key)}: {json.dumps(entry)}{comma}")
+    lines.append(" }")
+    lines.append("}")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def collect_own(refcompile: str, jobs: int, files: list[str] | None) -> dict:
     LISTINGS.mkdir(parents=True, exist_ok=True)
+    sources = path_sources("own", files)
+
+    def save_listing(src, profile, output, returncode):
+        (LISTINGS / f"{src.name}.{profile}.txt").write_text(f"// exit status {returncode}\n{output}")
+
+    with tempfile.TemporaryDirectory() as scratch:
+        results, _, _ = run_all(refcompile, sources, jobs, Path(scratch), False, save_listing)
     shaders: dict = {}
-    start = time.perf_counter()
-    runs = 0
-    for name, path in shader_sources():
-        entry = shaders.setdefault(str(path.relative_to(ROOT)), source_entry(name, path))
+    if files is not None and (GOLDEN / "refcompile.json").exists():
+        shaders = json.loads((GOLDEN / "refcompile.json").read_text())["shaders"]
+    for src in sources:
+        entry = source_entry(src.name, src.path)
         for profile in PROFILES:
-            output, returncode = compile_one(refcompile, path, profile)
-            runs += 1
-            (LISTINGS / f"{name}.{profile}.txt").write_text(f"// exit status {returncode}\n{output}")
-            entry["profiles"][profile] = summarise(output, returncode)
-            print(f"{name:40s} {profile}: {'ok' if returncode == 0 else 'refused'}", flush=True)
-    elapsed = time.perf_counter() - start
-    print(f"refcompile.sh: {runs} runs over {len(shaders)} shaders in {elapsed:.1f} s "
-          f"({elapsed / runs:.2f} s per run)")
+            entry["profiles"][profile] = summarise(*results[src.key][profile])
+        shaders[src.key] = entry   # with --files: replaced in place, so the file keeps its order
     return shaders
+
+
+def collect_compact(refcompile: str, kind: str, jobs: int, files: list[str] | None, seeds_spec: str) -> None:
+    target = GOLDEN / f"{kind}.json"
+    previous = json.loads(target.read_text()) if target.exists() else {}
+    if kind == "generated":
+        seeds = parse_seeds(seeds_spec)
+        sources = generated_sources(seeds, files)
+    else:
+        if not REALWORLD.is_dir():
+            sys.exit(f"{REALWORLD}: no such folder")
+        sources = path_sources(kind, files)
+    if not sources:
+        sys.exit(f"{kind}: no shaders")
+    with tempfile.TemporaryDirectory() as scratch:
+        results, glslang, elapsed = run_all(refcompile, sources, jobs, Path(scratch), kind == "generated",
+                                            shared_hlsl=True)
+    shaders: dict = dict(previous.get("shaders", {})) if files is not None else {}
+    for src in sources:
+        entry: dict = {"source_sha256": src.sha256()}
+        if kind == "generated":
+            entry["glslang"] = glslang[src.key]
+        entry["profiles"] = {p: compact(summarise(*results[src.key][p])) for p in PROFILES}
+        shaders[src.key] = entry
+    head: dict = {"generator": "benchmarks/refcompile_collect.py", "set": kind, "reference": REFERENCE}
+    if kind == "generated":
+        from smcheck.tools import shadergen
+        head["shadergen_version"] = shadergen.GENERATOR_VERSION
+        head["seeds"] = (previous.get("seeds", seeds_spec) if files is not None else seeds_spec)
+        head["seed_rule"] = "seed s is generated as version shadergen.version_for_seed(s); keys are '<seed>:<version>'"
+        head["glslang_accepted"] = sum(1 for e in shaders.values() if e.get("glslang"))
+    if files is None:
+        head["batch"] = {"shaders": len(sources), "runs": len(sources) * len(PROFILES), "jobs": jobs,
+                         "wall_s": round(elapsed, 1)}
+    elif "batch" in previous:
+        head["batch"] = previous["batch"]
+    write_compact(target, head, shaders)
+    print(f"wrote {target} ({len(shaders)} shaders)")
 
 
 def from_listings() -> dict:
@@ -190,18 +430,30 @@ def from_listings() -> dict:
 
 
 def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter,
+                                     epilog=__doc__.split("\n\n", 1)[1])
+    parser.add_argument("--set", choices=SETS, default="own", dest="kind",
+                        help="which shaders (default: own)")
+    parser.add_argument("--jobs", "-j", type=int, default=1, help="refcompile.sh runs at once (default 1)")
+    parser.add_argument("--files", nargs="+", metavar="FILE",
+                        help="only these shaders (paths; for --set generated '<seed>:<version>' keys); "
+                             "their entries are merged into the existing JSON")
+    parser.add_argument("--seeds", default=DEFAULT_SEEDS,
+                        help=f"--set generated: FIRST:COUNT or a comma list (default {DEFAULT_SEEDS})")
     parser.add_argument("--from-listings", action="store_true",
-                        help="re-derive refcompile.json from the saved listings (no Wine needed)")
+                        help="own set: re-derive refcompile.json from the saved listings (no Wine needed)")
     args = parser.parse_args()
     if args.from_listings:
-        shaders = from_listings()
+        if args.kind != "own":
+            sys.exit("--from-listings: only the own set keeps listings")
+        write_json(from_listings())
+        return 0
+    refcompile = resolve_refcompile()
+    if args.kind == "own":
+        write_json(collect_own(refcompile, args.jobs, args.files))
     else:
-        refcompile = os.environ.get("REFCOMPILE", DEFAULT_REFCOMPILE)
-        if not Path(refcompile).exists():
-            sys.exit(f"{refcompile}: not found (set REFCOMPILE)")
-        shaders = collect(refcompile)
-    write_json(shaders)
+        collect_compact(refcompile, args.kind, args.jobs, args.files, args.seeds)
     return 0
 
 
