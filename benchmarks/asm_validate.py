@@ -2,7 +2,7 @@
 
 For each hand-built program of tests/test_emit_asm.py, each shipped shader (shaders/ps20 for all
 four profiles, shaders/ps30 for ps_3_0) and each corpus shader (tests/corpus/valid, all profiles):
-compile, :func:`smcheck.emit_asm.emit_asm`, run the listing through
+compile, :func:`smcheck.d3d9.emit_asm.emit_asm`, run the listing through
 /work/shared/reference/refcompile.sh (D3DAssemble + the validator probe) and tabulate whether it
 assembles and Microsoft's counts of OUR asm against smcheck's counts of the same IR.  ps_2_x
 entries use the validator's exact counts, ps_3_0 the disassembler comment line (the only Microsoft
@@ -31,9 +31,9 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 
 from smcheck import ir  # noqa: E402
-from smcheck.cost import count, fits  # noqa: E402
+from smcheck.d3d9.cost import count, fits  # noqa: E402
 from smcheck.diagnostics import SmcheckError  # noqa: E402
-from smcheck.emit_asm import emit_asm, legalisation_slots, listing_slots, listing_temps  # noqa: E402
+from smcheck.d3d9.emit_asm import emit_asm, legalisation_slots, listing_slots, listing_temps  # noqa: E402
 
 REFCOMPILE = Path("/work/shared/reference/refcompile.sh")
 OUTPUT = ROOT / "tests" / "golden" / "asm" / "validated.json"
@@ -64,8 +64,8 @@ def jobs():
 
 
 def compile_shader(path: Path, profile: str) -> ir.Program:
-    from smcheck.compile import compile_program
-    from smcheck.frontend import load_shader
+    from smcheck.pipeline import compile_program
+    from smcheck.frontend.load import load_shader
 
     return compile_program(load_shader(path), profile)
 

@@ -27,10 +27,10 @@ from pathlib import Path
 
 import numpy as np
 
-from smcheck import interp
-from smcheck.runscene import (compile_scene_shader, program_inputs, run_scene, sampled_names,
+from smcheck.backends import interp
+from smcheck.scene.run import (compile_scene_shader, program_inputs, run_scene, sampled_names,
                               scene_textures, uniform_registers, with_resolution)
-from smcheck.scene import load_scene
+from smcheck.scene.schema import load_scene
 
 ROOT = Path(__file__).resolve().parent.parent
 BASELINE = Path("/work/shared/reference/speed-baseline")
@@ -78,7 +78,7 @@ def baseline_h(size: int, runs: int) -> dict | None:
 
 def llvmpipe(size: int, runs: int) -> dict | None:
     try:
-        from smcheck.render import render_scene
+        from smcheck.gpu.render import render_scene
 
         result = render_scene(with_resolution(load_scene(SCENE), size), time_frames=max(runs, 10))
     except Exception as error:  # no EGL here: say so, time the rest
@@ -97,7 +97,7 @@ def skip_table(size: int, runs: int) -> None:
         scene, program, profile, *_ = compile_scene_shader(with_resolution(load_scene(path), size))
         if profile != "ps_3_0":
             continue
-        from smcheck.raster import rasterize
+        from smcheck.scene.raster import rasterize
 
         lanes = rasterize(scene)
         args = (program, program_inputs(program, scene, lanes),
@@ -122,7 +122,7 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--skips", action="store_true", help="also time the work savings off")
     args = parser.parse_args()
-    from smcheck.interp_numba import available
+    from smcheck.backends.interp_numba import available
 
     backends = ["numpy"] + (["numba"] if available() else [])
     if "numba" not in backends:

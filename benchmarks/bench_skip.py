@@ -31,8 +31,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from smcheck import textures  # noqa: E402
-from smcheck.runscene import SceneSkip, run_scene, with_resolution  # noqa: E402
-from smcheck.scene import load_scene  # noqa: E402
+from smcheck.scene.run import SceneSkip, run_scene, with_resolution  # noqa: E402
+from smcheck.scene.schema import load_scene  # noqa: E402
 
 SCENES = sorted((ROOT / "shaders" / "scenes").glob("*.toml"))
 # Variants where a scene value switches work off (as in docs/specialisation.md): what
@@ -117,7 +117,7 @@ def cpu_rows(cases, repeats: int):
 
 def gpu_rows(cases, repeats: int):
     """First frame, steady frame, rebuilt frame, and a scene sharing the previous textures."""
-    from smcheck.render import gl_context, render_scene
+    from smcheck.gpu.render import gl_context, render_scene
 
     rows = []
     previous = None

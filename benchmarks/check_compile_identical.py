@@ -28,8 +28,8 @@ def shader_files() -> list[Path]:
 
 def snapshot(path: Path, profile: str) -> dict[str, str]:
     """``{'ir': text, 'budget': json}`` for one shader and profile (errors recorded as text)."""
-    from smcheck import budget
-    from smcheck.compile import format_ir
+    from smcheck.d3d9 import budget
+    from smcheck.pipeline import format_ir
     from smcheck.diagnostics import SmcheckError
 
     try:
@@ -43,9 +43,9 @@ def snapshot(path: Path, profile: str) -> dict[str, str]:
 
 def _asm(path: Path, profile: str) -> str:
     """The D3D9 listing: it reuses regalloc's live ranges, so register speed-ups show here too."""
-    from smcheck.compile import compile_program
-    from smcheck.emit_asm import emit_asm
-    from smcheck.frontend import load_shader
+    from smcheck.pipeline import compile_program
+    from smcheck.d3d9.emit_asm import emit_asm
+    from smcheck.frontend.load import load_shader
 
     try:
         return emit_asm(compile_program(load_shader(path), profile), profile)

@@ -29,7 +29,9 @@ class _Parser(argparse.ArgumentParser):
 
 def shipped_shader_dir() -> Path:
     """The shipped shaders, relative to the working directory when inside it (shorter reports)."""
-    shaders = Path(__file__).resolve().parent / "shaders"
+    from smcheck.scene.schema import shipped_shader_dir as installed
+
+    shaders = installed()
     try:
         return shaders.relative_to(Path.cwd())
     except ValueError:
@@ -65,7 +67,7 @@ def expand_paths(paths: Sequence[str]) -> list[Path]:
 
 # ---------------------------------------------------------------- parse
 def cmd_parse(args: argparse.Namespace) -> int:
-    from .glsl_ast import dump
+    from smcheck.frontend.glsl_ast import dump
 
     defines = parse_defines(args.define)
     status = EXIT_OK
@@ -84,7 +86,7 @@ def cmd_parse(args: argparse.Namespace) -> int:
 
 def load_and_report(path: Path, defines: dict[str, str]):
     """The front end on one shader file, its diagnostics printed to stderr."""
-    from .frontend import load_shader
+    from smcheck.frontend.load import load_shader
 
     result = load_shader(path, defines)
     if result.sink.items:
@@ -97,8 +99,8 @@ PROFILE_CHOICES = ("ps_2_0", "ps_2_a", "ps_2_b", "ps_3_0")
 
 
 def cmd_budget(args: argparse.Namespace) -> int:
-    from . import budget
-    from .diagnostics import format_diagnostic
+    from smcheck.d3d9 import budget
+    from smcheck.diagnostics import format_diagnostic
 
     if args.scene:
         if args.paths:
@@ -119,8 +121,8 @@ def cmd_budget(args: argparse.Namespace) -> int:
 
 # ---------------------------------------------------------------- ir
 def cmd_ir(args: argparse.Namespace) -> int:
-    from . import budget
-    from .diagnostics import SmcheckError, format_diagnostic
+    from smcheck.d3d9 import budget
+    from smcheck.diagnostics import SmcheckError, format_diagnostic
 
     defines = parse_defines(args.define)
     status = EXIT_OK
@@ -145,16 +147,16 @@ def cmd_ir(args: argparse.Namespace) -> int:
 
 def _listing(frontend_result, profile: str, emit: str) -> str:
     """The compiled program as IR text, D3D9 assembly or GLSL 330 (all from the same IR)."""
-    from .compile import compile_program, format_ir
+    from smcheck.pipeline import compile_program, format_ir
 
     if emit == "ir":
         return format_ir(frontend_result, profile)
     program = compile_program(frontend_result, profile)
     if emit == "asm":
-        from .emit_asm import emit_asm
+        from smcheck.d3d9.emit_asm import emit_asm
 
         return emit_asm(program, profile)
-    from .emit_glsl import emit_glsl
+    from smcheck.backends.emit_glsl import emit_glsl
 
     return emit_glsl(program)
 
@@ -170,7 +172,7 @@ class CliError(Exception):
 def print_diagnostics(diagnostics) -> None:
     """Located diagnostics with caret excerpts from the files they name; unlocated ones as
     ``smcheck: error: ...``."""
-    from .diagnostics import format_diagnostic
+    from smcheck.diagnostics import format_diagnostic
 
     sources: dict[str, str] = {}
     for diag in diagnostics:
@@ -258,7 +260,7 @@ def replace_files(writers: Sequence[tuple[Path, object]]) -> None:
 
 def png_writer(image):
     """Float RGBA (NaN = transparent, compare.save_png's conversion) or uint8 RGB(A) as PNG."""
-    from .compare import save_png
+    from smcheck.compare import save_png
 
     return lambda tmp: save_png(tmp, image)
 
@@ -296,7 +298,7 @@ def heatmap_image(*counts):
     """Counts per pixel side by side, each scaled to its own maximum: black, red, yellow, white."""
     import numpy as np
 
-    from .compare import to_unorm8
+    from smcheck.compare import to_unorm8
 
     panels = []
     for count in counts:
@@ -320,7 +322,7 @@ def nanmax(values) -> float:
 
 
 def load_scene_or_fail(path: str):
-    from .scene import load_scene
+    from smcheck.scene.schema import load_scene
 
     if not path:
         raise UsageError("expected a scene file name, got an empty string")
@@ -335,7 +337,7 @@ def load_scene_or_fail(path: str):
 def render(scene, defines, shader: str | None = None, time_frames: int = 0):
     from dataclasses import replace
 
-    from .render import render_scene
+    from smcheck.gpu.render import render_scene
 
     if shader is not None:
         scene = replace(scene, shader_path=Path(shader))
@@ -347,9 +349,9 @@ def check_scene_against_shader(scene, defines) -> None:
     """The checks ``smcheck run`` makes before it runs (shader errors, a uniform the shader lacks,
     a varying with no source), for the GPU path too: render_scene does not make them, and the
     driver would silently ignore an unknown uniform.  Warnings are printed, errors raised."""
-    from .diagnostics import SmcheckError
-    from .frontend import load_shader, shader_interface
-    from .scene import validate_against_shader
+    from smcheck.diagnostics import SmcheckError
+    from smcheck.frontend.load import load_shader, shader_interface
+    from smcheck.scene.schema import validate_against_shader
 
     frontend = load_shader(scene.shader_path, {**scene.defines, **(defines or {})})
     problems = list(frontend.sink.items)
@@ -374,7 +376,7 @@ def image_from_spec(spec: str, defines: dict[str, str]):
         scene = load_scene_or_fail(scene_path)
         if kind == "render":
             return render(scene, defines, shader or None).color
-        from .runscene import run_scene
+        from smcheck.scene.run import run_scene
 
         result = run_scene(scene, shader_override=shader or None, defines=defines)
         print_warnings(result.warnings)
@@ -424,7 +426,7 @@ def _rgba(values) -> str:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from . import runscene
+    from smcheck.scene import run as runscene
 
     outputs = planned_outputs(args, ("output", "npy", "heatmap"))
     scene = load_scene_or_fail(args.scene)
@@ -458,7 +460,7 @@ def cmd_render(args: argparse.Namespace) -> int:
 def cmd_compare(args: argparse.Namespace) -> int:
     import json
 
-    from .compare import compare_images, difference_image
+    from smcheck.compare import compare_images, difference_image
 
     outputs = planned_outputs(args, ("diff",))
     if args.tolerance is not None and not args.tolerance >= 0:
@@ -496,7 +498,7 @@ def finite_or_null(value):
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
-    from . import demo
+    from smcheck.tools import demo
 
     outputs = planned_outputs(args, ("output",))
     figure = demo.figure1(size=args.size)
@@ -507,7 +509,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 # ---------------------------------------------------------------- wiring
 def cmd_bench(args: argparse.Namespace) -> int:
-    from . import bench
+    from smcheck.tools import bench
 
     planned_outputs(args, ("json", "markdown"))
     if args.plots:
@@ -516,7 +518,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 def cmd_stress(args: argparse.Namespace) -> int:
-    from . import stress
+    from smcheck.tools import stress
 
     if args.json not in (None, "-"):
         planned_outputs(args, ("json",))
@@ -528,7 +530,7 @@ def cmd_stress(args: argparse.Namespace) -> int:
 def _reporting_errors(command, args: argparse.Namespace) -> int:
     """Run a sub-command whose user errors arrive as SmcheckError: print them, exit 1 (2 when
     every one is a bad option, code ``E-usage``)."""
-    from .diagnostics import SmcheckError
+    from smcheck.diagnostics import SmcheckError
 
     try:
         return command(args)
@@ -559,7 +561,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_budget)
 
     p = sub.add_parser("bench", help="run time against error for every technique and quality setting")
-    from .bench import add_arguments as bench_arguments  # numpy-free at import
+    from smcheck.tools.bench import add_arguments as bench_arguments  # numpy-free at import
 
     bench_arguments(p)
     p.set_defaults(func=cmd_bench)
@@ -612,7 +614,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _user_error(exc: Exception) -> int | None:
     """Print a user error from the image sub-commands (diagnostics, bad files); None if not one."""
-    from .diagnostics import SmcheckError
+    from smcheck.diagnostics import SmcheckError
 
     if isinstance(exc, SmcheckError):
         print_diagnostics(exc.diagnostics)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from smcheck import ir
+from smcheck.ir import nodes as ir
 from smcheck.diagnostics import Span
 
 
@@ -79,7 +79,7 @@ def swz(value, comps):
 
 def op_shapes(op: str) -> list[tuple[int, ...]]:
     """Source widths to try per op: its fixed ones, else all vec4, all scalar and a replicated scalar."""
-    from smcheck.ops import OPS
+    from smcheck.ir.ops import OPS
 
     d = OPS[op]
     if d.src_widths is not None:

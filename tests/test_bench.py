@@ -10,7 +10,7 @@ import math
 
 import pytest
 
-from smcheck import bench
+from smcheck.tools import bench
 
 TINY = bench.Settings(resolution=16, frames=1, reference_steps=128, surfaces=("bricks",),
                       techniques=("steep_parallax", "pom"), gpu=False, quick=True)

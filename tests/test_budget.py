@@ -1,6 +1,6 @@
 """The budget report: profile choice, results, JSON schema and the text rendering.
 
-Until ``smcheck.compile`` lowers real shaders these tests put a stand-in ``smcheck.compile`` in
+Until ``smcheck.pipeline`` lowers real shaders these tests put a stand-in ``smcheck.pipeline`` in
 ``sys.modules`` that returns hand-built IR with spans into the checked file; the last test runs
 the real pipeline once it exists.
 """
@@ -16,8 +16,9 @@ from pathlib import Path
 
 import pytest
 
-from smcheck import budget, ir
-from smcheck.budget import check_file, render_json, render_text, select_profile
+from smcheck.d3d9 import budget
+from smcheck.ir import nodes as ir
+from smcheck.d3d9.budget import check_file, render_json, render_text, select_profile
 from smcheck.diagnostics import SmcheckError, Span
 
 SHADER = """\
@@ -57,7 +58,7 @@ def chain_program(path: str, reads: int) -> ir.Program:
 @pytest.fixture
 def fake_compile(monkeypatch):
     """A stand-in lowering: ``reads`` chained reads; ps_2_0 + 'LOOP' in the source fails like X3511."""
-    module = types.ModuleType("smcheck.compile")
+    module = types.ModuleType("smcheck.pipeline")
     module.reads = 3
 
     def compile_program(frontend, profile, constants=None):
@@ -67,7 +68,7 @@ def fake_compile(monkeypatch):
         return chain_program(frontend.filename, module.reads)
 
     module.compile_program = compile_program
-    monkeypatch.setitem(sys.modules, "smcheck.compile", module)
+    monkeypatch.setitem(sys.modules, "smcheck.pipeline", module)
     return module
 
 
@@ -198,7 +199,7 @@ def test_budget_path_does_not_import_numpy(tmp_path):
     path = write(tmp_path, "ps20/a.frag")
     code = (
         "import sys\n"
-        "from smcheck import budget\n"
+        "from smcheck.d3d9 import budget\n"
         f"r = budget.check_file({str(path)!r})\n"
         "budget.render_text([r]); budget.render_json([r])\n"
         "assert 'numpy' not in sys.modules, 'numpy imported'\n"

@@ -362,7 +362,7 @@ def _crash(*args, **kwargs):
 
 
 def test_internal_error_is_one_line_and_a_hint(tmp_path, capsys, monkeypatch):
-    from smcheck import frontend
+    from smcheck.frontend import load as frontend
 
     monkeypatch.setattr(frontend, "compile_source", _crash)
     monkeypatch.delenv("SMCHECK_TRACEBACK", raising=False)
@@ -374,7 +374,7 @@ def test_internal_error_is_one_line_and_a_hint(tmp_path, capsys, monkeypatch):
 
 @pytest.mark.parametrize("value, shown", [("1", True), ("0", False)])
 def test_smcheck_traceback_shows_where(tmp_path, capsys, monkeypatch, value, shown):
-    from smcheck import frontend
+    from smcheck.frontend import load as frontend
 
     monkeypatch.setattr(frontend, "compile_source", _crash)
     monkeypatch.setenv("SMCHECK_TRACEBACK", value)

@@ -1,4 +1,4 @@
-"""The shader corpus, run through the whole front end (``smcheck.frontend.load_shader``).
+"""The shader corpus, run through the whole front end (``smcheck.frontend.load.load_shader``).
 
 - ``tests/corpus/valid/*.frag`` must compile with no error.
 - ``tests/corpus/invalid/*.frag`` each carry one ``// E: LINE:COL message-substring`` line.  The
@@ -26,7 +26,7 @@ from pathlib import Path
 
 import pytest
 
-from smcheck.frontend import FrontendResult, load_shader
+from smcheck.frontend.load import FrontendResult, load_shader
 
 CORPUS = Path(__file__).resolve().parent / "corpus"
 ROOT = CORPUS.parent.parent
@@ -162,7 +162,7 @@ def test_unsupported_construct_is_named(path: Path):
     ],
 )
 def test_operator_and_member_errors_point_at_the_token(body: str, where: str, fragment: str):
-    from smcheck.frontend import compile_source
+    from smcheck.frontend.load import compile_source
 
     result = compile_source(f"#version 120\nvoid main() {{\n{body}\n}}\n", "t.frag")
     first = result.sink.errors[0]
@@ -170,7 +170,7 @@ def test_operator_and_member_errors_point_at_the_token(body: str, where: str, fr
 
 
 def test_operator_from_a_macro_body_points_at_the_invocation():
-    from smcheck.frontend import compile_source
+    from smcheck.frontend.load import compile_source
 
     src = "#version 110\n#define SHIFTED(v) v + vec2(1.0)\nvoid main() {\n  vec3 V = vec3(0.0);\n  vec3 s = SHIFTED(V);\n}\n"
     result = compile_source(src, "t.frag")

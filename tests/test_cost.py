@@ -12,10 +12,10 @@ import pytest
 
 import irbuild
 from irbuild import swz
-from smcheck import ir
-from smcheck.cost import count, fits
+from smcheck.ir import nodes as ir
+from smcheck.d3d9.cost import count, fits
 from smcheck.diagnostics import Span
-from smcheck.regalloc import allocate
+from smcheck.d3d9.regalloc import allocate
 
 FILE = "shader.frag"
 
@@ -411,8 +411,8 @@ def test_ps_2_0_texture_coordinates_sit_at_x_of_their_own_register():
 
 
 def _counts_of(source, profile):
-    from smcheck.compile import compile_program
-    from smcheck.frontend import compile_source
+    from smcheck.pipeline import compile_program
+    from smcheck.frontend.load import compile_source
 
     fe = compile_source(source, "t.frag")
     assert fe.ok, fe.sink.format(fe.sources)
@@ -521,8 +521,8 @@ def _dependence_orders(items: list[ir.Inst], seed: int) -> list[list[ir.Inst]]:
 def _compiled_items(path: str, profile: str) -> list[ir.Inst]:
     from pathlib import Path
 
-    from smcheck.compile import compile_program
-    from smcheck.frontend import load_shader
+    from smcheck.pipeline import compile_program
+    from smcheck.frontend.load import load_shader
 
     program = compile_program(load_shader(Path(__file__).resolve().parents[1] / path), profile)
     assert all(isinstance(i, ir.Inst) for i in program.body.items)  # ps_2_x: straight-line code
@@ -533,7 +533,7 @@ def _compiled_items(path: str, profile: str) -> list[ir.Inst]:
                                                     ("shaders/ps20/parallax_offset_limit.frag", False),
                                                     ("tests/corpus/valid/v110_noise3d.frag", True)])
 def test_straight_line_temps_match_allocate_on_reorderings(path, pressure_varies):
-    from smcheck.regalloc import StraightLineTemps
+    from smcheck.d3d9.regalloc import StraightLineTemps
 
     items = _compiled_items(path, "ps_2_0")
     temps = StraightLineTemps(items, texture_write_full=True)
@@ -546,7 +546,7 @@ def test_straight_line_temps_match_allocate_on_reorderings(path, pressure_varies
 
 
 def test_straight_line_temps_match_allocate_with_locals_and_arrays():
-    from smcheck.regalloc import StraightLineTemps
+    from smcheck.d3d9.regalloc import StraightLineTemps
 
     b = Builder()
     uv = b.input("uv", 2)

@@ -17,10 +17,10 @@ import pytest
 
 import irbuild
 from irbuild import swz
-from smcheck import ir
-from smcheck.cost import count
+from smcheck.ir import nodes as ir
+from smcheck.d3d9.cost import count
 from smcheck.diagnostics import SmcheckError
-from smcheck.emit_asm import SM2_SWIZZLES, emit_asm, legalisation_slots, listing_temps
+from smcheck.d3d9.emit_asm import SM2_SWIZZLES, emit_asm, legalisation_slots, listing_temps
 
 ROOT = Path(__file__).resolve().parent.parent
 VALIDATED = ROOT / "tests" / "golden" / "asm" / "validated.json"
@@ -145,8 +145,8 @@ SHIPPED = [("ps20/normal_map", "ps_2_0"), ("ps20/normal_map", "ps_3_0"), ("ps20/
 
 @pytest.mark.parametrize("shader,profile", SHIPPED)
 def test_shipped_shader_listing_matches_golden(golden, shader, profile):
-    from smcheck.compile import compile_program
-    from smcheck.frontend import load_shader
+    from smcheck.pipeline import compile_program
+    from smcheck.frontend.load import load_shader
 
     program = compile_program(load_shader(ROOT / "shaders" / f"{shader}.frag"), profile)
     text = emit_asm(program, profile)
@@ -324,8 +324,8 @@ def test_recorded_hand_built_listings_are_todays_listings(entry):
 
 @pytest.mark.parametrize("entry", [e for e in _entries() if e["source"] != "hand-built"], ids=lambda e: e["id"])
 def test_recorded_shader_listings_still_match(entry):
-    from smcheck.compile import compile_program
-    from smcheck.frontend import load_shader
+    from smcheck.pipeline import compile_program
+    from smcheck.frontend.load import load_shader
 
     program = compile_program(load_shader(ROOT / entry["shader"]), entry["profile"])
     if not entry["emitted"]:

@@ -22,19 +22,21 @@ import pytest
 
 from irbuild import op_shapes
 
-from smcheck import interp, ir, sampler
+from smcheck.backends import interp
+from smcheck.ir import nodes as ir
+from smcheck.backends import sampler
 from smcheck.compare import ONE_LSB
-from smcheck.compile import compile_program
+from smcheck.pipeline import compile_program
 from smcheck.diagnostics import SmcheckError
-from smcheck.emit_glsl import TEMPLATES, emit_glsl, float_literal
-from smcheck.frontend import compile_source, load_shader
-from smcheck.ir import Const, Inst, Src, Value
-from smcheck.ircheck import check_program
-from smcheck.ops import OPS, result_width
-from smcheck.render import gl_context, render_scene
-from smcheck.raster import rasterize
-from smcheck.runscene import compile_scene_shader, program_inputs, run_scene, with_resolution
-from smcheck.scene import load_scene
+from smcheck.backends.emit_glsl import TEMPLATES, emit_glsl, float_literal
+from smcheck.frontend.load import compile_source, load_shader
+from smcheck.ir.nodes import Const, Inst, Src, Value
+from smcheck.ir.verify import check_program
+from smcheck.ir.ops import OPS, result_width
+from smcheck.gpu.render import gl_context, render_scene
+from smcheck.scene.raster import rasterize
+from smcheck.scene.run import compile_scene_shader, program_inputs, run_scene, with_resolution
+from smcheck.scene.schema import load_scene
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = sorted((ROOT / "shaders" / "scenes").glob("*.toml"))

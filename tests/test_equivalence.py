@@ -16,11 +16,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from smcheck import sampler
+from smcheck.backends import sampler
 from smcheck.compare import ONE_LSB, compare_images, difference_image, save_png
-from smcheck.render import render_scene
-from smcheck.runscene import run_scene, with_resolution
-from smcheck.scene import load_scene
+from smcheck.gpu.render import render_scene
+from smcheck.scene.run import run_scene, with_resolution
+from smcheck.scene.schema import load_scene
 
 pytestmark = pytest.mark.gpu
 

@@ -5,12 +5,12 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from smcheck import ir
+from smcheck.ir import nodes as ir
 from smcheck.diagnostics import SmcheckError
-from smcheck.interp import LIMIT_EXECUTED, LIMIT_LOOP, Limits, run
-from smcheck.ops import OPS, expected_src_widths, result_width
-from smcheck.precision import round_fp16, round_fp24, ulp
-from smcheck.sampler import Texture
+from smcheck.backends.interp import LIMIT_EXECUTED, LIMIT_LOOP, Limits, run
+from smcheck.ir.ops import OPS, expected_src_widths, result_width
+from smcheck.backends.precision import round_fp16, round_fp24, ulp
+from smcheck.backends.sampler import Texture
 
 F32 = np.float32
 
@@ -375,7 +375,7 @@ def test_every_alu_op_within_the_precision_bound(name, mode, seed):
 
 # ---------------------------------------------------------------- work savings and backends
 def test_switching_work_savings_off_changes_nothing_but_time():
-    from smcheck.interp import Skip
+    from smcheck.backends.interp import Skip
 
     rng = np.random.default_rng(5)
     n = rng.integers(0, 30, size=(1, 4 * 64)).astype(F32)

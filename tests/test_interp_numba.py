@@ -23,10 +23,12 @@ import pytest
 
 from irbuild import op_shapes
 
-from smcheck import interp, interp_numba, ir
-from smcheck.ircheck import check_program
-from smcheck.ops import OPS, result_width
-from smcheck.precision import precision_mode
+from smcheck.backends import interp
+from smcheck.backends import interp_numba
+from smcheck.ir import nodes as ir
+from smcheck.ir.verify import check_program
+from smcheck.ir.ops import OPS, result_width
+from smcheck.backends.precision import precision_mode
 
 EVALUATED_OPS = sorted(op for op, d in OPS.items() if d.evaluate is not None)
 LANES_PER_CASE = 256

@@ -10,11 +10,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from smcheck import ir
-from smcheck.compile import compile_program
+from smcheck.ir import nodes as ir
+from smcheck.pipeline import compile_program
 from smcheck.diagnostics import SmcheckError
-from smcheck.frontend import compile_source
-from smcheck.ops import OPS
+from smcheck.frontend.load import compile_source
+from smcheck.ir.ops import OPS
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -153,7 +153,7 @@ def test_if_else_becomes_one_select_in_ps20_and_stays_a_branch_if_it_breaks_in_p
 
 def test_counted_loop_gets_trip_count_and_unrolls():
     fe = compile_source("void main() { float s = 0.0; for (int i = 0; i < 5; i++) s += float(i); gl_FragColor = vec4(s); }", "t.frag")
-    from smcheck.lower import lower_program
+    from smcheck.ir.lower import lower_program
 
     loop = next(i for i in ir.walk(lower_program(fe.unit).body) if isinstance(i, ir.Loop))
     assert (loop.trip_count, loop.max_trips) == (5, 5)
@@ -176,7 +176,7 @@ def test_loop_with_data_dependent_break_is_predicated():
     for x, expected in ((0.6, 0.75), (0.0, 0.0), (5.0, 2.0)):
         assert run_ir(program, {"x": [x]})["color0"][0] == expected
     fe = compile_source(f"varying float x; void main() {{ {body} }}", "t.frag")
-    from smcheck.lower import lower_program
+    from smcheck.ir.lower import lower_program
 
     loop = next(i for i in ir.walk(lower_program(fe.unit).body) if isinstance(i, ir.Loop))
     assert (loop.trip_count, loop.max_trips) == (None, 8)
@@ -362,7 +362,7 @@ def test_golden_ir(golden, shader, profile):
 ])
 def test_format_ir_golden(golden, profile, shader):
     """``format_ir`` (what ``smcheck ir FILE --profile P`` prints) on a file path."""
-    from smcheck.compile import format_ir
+    from smcheck.pipeline import format_ir
 
     text = format_ir(ROOT / "shaders" / shader, profile)
     assert text.endswith("\n") and "output target=color0" in text
@@ -370,7 +370,7 @@ def test_format_ir_golden(golden, profile, shader):
 
 
 def test_format_ir_applies_defines_and_reports_errors(tmp_path):
-    from smcheck.compile import format_ir
+    from smcheck.pipeline import format_ir
 
     path = tmp_path / "d.frag"
     path.write_text("#version 120\nvoid main() { gl_FragColor = vec4(SCALE); }\n")
@@ -390,7 +390,7 @@ def test_a_conjunct_counter_bounds_the_loop():
         for (int i = 0; i < 6 && h < x; ++i) h += 0.25;
         gl_FragColor = vec4(h);"""
     fe = compile_source(f"varying float x; void main() {{ {body} }}", "t.frag")
-    from smcheck.lower import lower_program
+    from smcheck.ir.lower import lower_program
 
     loop = _loops(lower_program(fe.unit))[0]
     assert (loop.trip_count, loop.max_trips) == (None, 6)
@@ -405,7 +405,7 @@ MARCH = """varying float x;
 
 def test_a_ternary_whose_arm_marches_becomes_a_branch():
     fe = compile_source(f"{MARCH}\nvoid main() {{ gl_FragColor = vec4(x > 0.5 ? march(x) : -1.0); }}", "t.frag")
-    from smcheck.lower import lower_program
+    from smcheck.ir.lower import lower_program
 
     branch = next(i for i in lower_program(fe.unit).body.items if isinstance(i, ir.If))
     assert _loops(ir.Program(branch.then)) and not _loops(ir.Program(branch.otherwise))
@@ -423,8 +423,8 @@ def test_a_ternary_without_a_loop_stays_a_select():
 
 def test_steep_parallax_with_no_bump_loses_its_march():
     # docs/specialisation.md: bumpScale = 0 makes uv constant; the march only re-reads one texel
-    from smcheck import cost
-    from smcheck.frontend import load_shader
+    from smcheck.d3d9 import cost
+    from smcheck.frontend.load import load_shader
 
     fe = load_shader(Path(__file__).resolve().parents[1] / "shaders" / "ps30" / "steep_parallax.frag")
     generic = compile_program(fe, "ps_3_0")

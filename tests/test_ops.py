@@ -7,8 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from smcheck import foldxp
-from smcheck.ops import OPS, expected_src_widths, result_width
+from smcheck.ir import foldxp
+from smcheck.ir.ops import OPS, expected_src_widths, result_width
 
 finite = st.floats(-1e3, 1e3, allow_nan=False, width=32)
 

@@ -1,4 +1,4 @@
-"""Tests for stage 2, the GLSL parser (smcheck/parse.py + smcheck/glsl.lark).
+"""Tests for stage 2, the GLSL parser (smcheck/frontend/parse.py + smcheck/frontend/glsl.lark).
 
 Inputs are built as ``PreprocessedSource`` by hand (directive lines blanked), so these tests do
 not depend on the preprocessor.  Expressions are compared through a compact s-expression form,
@@ -13,10 +13,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from smcheck import glsl_ast as A
+from smcheck.frontend import glsl_ast as A
 from smcheck.diagnostics import DiagnosticSink, Span
-from smcheck.parse import MAX_NESTING, glsl_parser, parse
-from smcheck.preprocess import PreprocessedSource
+from smcheck.frontend.parse import MAX_NESTING, glsl_parser, parse
+from smcheck.frontend.preprocess import PreprocessedSource
 
 GOLDEN_AST = Path(__file__).parent / "golden" / "ast"
 

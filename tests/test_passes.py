@@ -3,14 +3,14 @@
 import numpy as np
 import pytest
 
-from smcheck import ir
+from smcheck.ir import nodes as ir
 from smcheck.diagnostics import SmcheckError
-from smcheck.ir import Block, Break, If, Inst, Local, Loop, Src, Value, const
-from smcheck.ircheck import IRError, check_program
-from smcheck.passes import (context_for, copyprop, cse, dce, dotrows, fold, ifconvert, madfuse, mem2reg, modifiers,
+from smcheck.ir.nodes import Block, Break, If, Inst, Local, Loop, Src, Value, const
+from smcheck.ir.verify import IRError, check_program
+from smcheck.ir.passes import (context_for, copyprop, cse, dce, dotrows, fold, ifconvert, madfuse, mem2reg, modifiers,
                             pipeline_for, powsplit, run_pipeline, schedule, selects, specialise, unroll, vectorise)
-from smcheck.passes.util import negate
-from smcheck.regalloc import allocate
+from smcheck.ir.passes.util import negate
+from smcheck.d3d9.regalloc import allocate
 
 
 class Builder:
@@ -348,7 +348,7 @@ def test_madfuse_keeps_a_scaled_offset_as_add_and_mul_like_fxc():
 
 
 def test_fuse_scaled_offset_still_available_on_request():
-    from smcheck.passes.util import use_counts
+    from smcheck.ir.passes.util import use_counts
 
     b = Builder()
     x = b.input("x", 1)
@@ -669,7 +669,7 @@ def test_dotrows_keeps_a_chain_whose_partial_sum_is_read_elsewhere():
 # ---------------------------------------------------------------- fxc-likeness passes
 def evaluate(program, inputs):
     """color0 of a straight-line hand-built program (numpy, one pixel)."""
-    from smcheck.ops import OPS
+    from smcheck.ir.ops import OPS
 
     env = {}
 
@@ -847,8 +847,8 @@ PIPELINE_SHADERS = ["shaders/ps20/steep_parallax_fallback.frag", "shaders/ps30/p
 def test_skipping_passes_that_changed_nothing_gives_the_same_ir_as_running_them_all(path, profile):
     from pathlib import Path
 
-    from smcheck.frontend import load_shader
-    from smcheck.lower import lower_program
+    from smcheck.frontend.load import load_shader
+    from smcheck.ir.lower import lower_program
 
     fe = load_shader(Path(__file__).resolve().parents[1] / path)
     texts = []
@@ -866,10 +866,10 @@ def test_skipping_passes_that_changed_nothing_gives_the_same_ir_as_running_them_
 def test_ifconvert_stays_linear_on_long_else_if_chains():
     """Each If's shadow locals are private to it: an enclosing If must not merge them again
     (that doubled the code per level, 2^n instructions for an n-link else-if chain)."""
-    from smcheck.frontend import compile_source
-    from smcheck.ir import instructions
-    from smcheck.lower import lower_program
-    from smcheck.passes import ifconvert
+    from smcheck.frontend.load import compile_source
+    from smcheck.ir.nodes import instructions
+    from smcheck.ir.lower import lower_program
+    from smcheck.ir.passes import ifconvert
 
     def chain(n: int) -> int:
         arms = "\n".join(f"  {'if' if i == 0 else 'else if'} (uv.x < {(i + 1) / (n + 1):.4f}) c = vec3({i}.0, k, 1.0);"

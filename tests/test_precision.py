@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from smcheck.precision import (
+from smcheck.backends.precision import (
     FP24_MAX,
     FP24_MIN_NORMAL,
     precision_mode,

@@ -1,4 +1,4 @@
-"""Tests for stage 1, the GLSL preprocessor (smcheck/preprocess.py)."""
+"""Tests for stage 1, the GLSL preprocessor (smcheck/frontend/preprocess.py)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from smcheck.diagnostics import DiagnosticSink, Span
-from smcheck.preprocess import PreprocessedSource, preprocess
+from smcheck.frontend.preprocess import PreprocessedSource, preprocess
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -7,10 +7,10 @@ from pathlib import Path
 
 import pytest
 
-from smcheck import profiles
+from smcheck.d3d9 import profiles
 from smcheck.diagnostics import SmcheckError
-from smcheck.ops import OPS
-from smcheck.profiles import COSTS_FILE, PROFILES_FILE, ProfileDataError, get_profile, load_profiles
+from smcheck.ir.ops import OPS
+from smcheck.d3d9.profiles import COSTS_FILE, PROFILES_FILE, ProfileDataError, get_profile, load_profiles
 
 
 def test_every_op_has_a_cost_in_every_profile():

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from smcheck.raster import (
+from smcheck.scene.raster import (
     ATTRIBUTE_WIDTHS, camera_basis, projection_matrix, rasterize, vertex_attributes, view_matrix, window_positions,
 )
-from smcheck.scene import parse_scene, near_far
+from smcheck.scene.schema import parse_scene, near_far
 
 
 def make_scene(tmp_path, body: str, resolution=(64, 48)):

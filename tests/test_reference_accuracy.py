@@ -1,7 +1,7 @@
 """smcheck's budget against Microsoft's compiler (d3dcompiler_47, the ground truth).
 
 For every shader × profile in ``tests/golden/refcompile/refcompile.json`` (docs/corpus.md), the
-budget that ``smcheck budget`` would report (:func:`smcheck.budget.check_file`) is compared with the
+budget that ``smcheck budget`` would report (:func:`smcheck.d3d9.budget.check_file`) is compared with the
 reference.  The targets (docs/cost-model.md, "Calibration targets"):
 
 * ps_2_0 validator totals: |delta| <= 1 slot for the median shader, <= 10 % for the worst (among
@@ -28,7 +28,7 @@ from pathlib import Path
 
 import pytest
 
-from smcheck import budget
+from smcheck.d3d9 import budget
 
 ROOT = Path(__file__).resolve().parents[1]
 GOLDEN = ROOT / "tests" / "golden" / "refcompile" / "refcompile.json"

@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 
 from smcheck.diagnostics import SmcheckError
-from smcheck.glsl330 import to_glsl330
-from smcheck.raster import rasterize
-from smcheck.scene import parse_scene
-from smcheck.textures import texture_chain
+from smcheck.gpu.glsl330 import to_glsl330
+from smcheck.scene.raster import rasterize
+from smcheck.scene.schema import parse_scene
+from smcheck.scene.textures import texture_chain
 
 CAMERA = '[camera]\neye = [0.3, -1.7, 0.9]\nfov_y = 50.0\n[quad]\nsize = [2.0, 1.5]\nuv_scale = [3.0, 2.0]\n'
 ALL_VARYINGS = {
@@ -54,7 +54,7 @@ def assert_same_inputs(expected: np.ndarray, got: np.ndarray, covered: np.ndarra
 
 @pytest.fixture(scope="module")
 def render():
-    from smcheck.render import render_scene
+    from smcheck.gpu.render import render_scene
 
     return render_scene
 
@@ -156,7 +156,7 @@ def test_wrap_modes(tmp_path, render, wrap):
 def test_shipped_scenes_render(render):
     from pathlib import Path
 
-    from smcheck.scene import load_scene
+    from smcheck.scene.schema import load_scene
 
     for path in sorted((Path(__file__).parent.parent / "shaders" / "scenes").glob("*.toml")):
         scene = load_scene(path)
@@ -214,7 +214,7 @@ def test_330_error_columns_and_link_errors(tmp_path, render):
 def test_missing_egl_is_one_clear_message(monkeypatch):
     import moderngl
 
-    from smcheck import render as R
+    from smcheck.gpu import render as R
 
     def fail(**_kwargs):
         raise Exception("libEGL.so: cannot open shared object file")

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from smcheck.diagnostics import SmcheckError
-from smcheck.runscene import run_scene, sampled_names, with_resolution
-from smcheck.scene import load_scene
+from smcheck.scene.run import run_scene, sampled_names, with_resolution
+from smcheck.scene.schema import load_scene
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "shaders" / "scenes"

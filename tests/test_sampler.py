@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from smcheck.diagnostics import SmcheckError
-from smcheck.sampler import Texture
+from smcheck.backends.sampler import Texture
 
 F32 = np.float32
 

@@ -7,9 +7,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from smcheck import textures
-from smcheck.runscene import SceneSkip, mip_levels_needed, run_scene, with_resolution
-from smcheck.scene import load_scene
+from smcheck.scene import textures
+from smcheck.scene.run import SceneSkip, mip_levels_needed, run_scene, with_resolution
+from smcheck.scene.schema import load_scene
 
 SCENES = "shaders/scenes"
 
@@ -100,8 +100,8 @@ def test_only_the_mip_levels_a_constant_lod_reaches_are_built(tmp_path):
 
 
 def test_mip_levels_needed_gives_up_on_a_run_time_lod():
-    from smcheck.compile import compile_program
-    from smcheck.frontend import compile_source
+    from smcheck.pipeline import compile_program
+    from smcheck.frontend.load import compile_source
 
     source = CONSTANT_LOD.replace("1.5", "texCoord.x * 8.0")
     program = compile_program(compile_source(source, "lod.frag"), "ps_3_0")
@@ -111,7 +111,7 @@ def test_mip_levels_needed_gives_up_on_a_run_time_lod():
 def test_lazy_levels_stop_where_the_fetches_stop():
     """A magnified view (uv 0..1 over 256 px of a 16-texel map) reads level 0 and 1 only."""
     spec = replace(load_scene(f"{SCENES}/normal_map.toml").textures["colorMap"], size=16)
-    from smcheck.sampler import Texture
+    from smcheck.backends.sampler import Texture
 
     textures.clear_caches()
     lazy = textures.LazyLevelTexture(spec, "llvmpipe")
@@ -160,7 +160,7 @@ def test_switching_a_saving_off_changes_nothing_but_work(saving):
 
 @pytest.mark.gpu
 def test_render_cache_hits_across_frames_and_scenes():
-    from smcheck.render import gl_context, render_scene
+    from smcheck.gpu.render import gl_context, render_scene
 
     steep = with_resolution(load_scene(f"{SCENES}/steep_parallax.toml"), 16)
     pom = with_resolution(load_scene(f"{SCENES}/pom.toml"), 16)  # same two texture specs
@@ -184,7 +184,7 @@ def test_render_cache_hits_across_frames_and_scenes():
 
 @pytest.mark.gpu
 def test_render_uploads_no_texture_the_program_does_not_sample(tmp_path):
-    from smcheck.render import gl_context, render_scene
+    from smcheck.gpu.render import gl_context, render_scene
 
     scene = scene_with(tmp_path, SWITCHED.replace("if (useDetail)", "if (false)"), useDetail=False)
     gl = gl_context()

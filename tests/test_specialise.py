@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from smcheck.budget import ROWS, check_scene, cmd_budget_scene, render_scene_json, render_scene_text
-from smcheck.specialise import scene_defines
+from smcheck.d3d9.budget import ROWS, check_scene, cmd_budget_scene, render_scene_json, render_scene_text
+from smcheck.d3d9.scene_budget import scene_defines
 
 # A ps_3_0 shader with a uniform feature switch around a loop, and a detail texture whose
 # contribution a uniform scales.
@@ -123,7 +123,7 @@ def test_scene_defines_are_applied_to_both_builds_and_the_command_line_wins(tmp_
     default_generic, _ = check_scene(shipped)
     assert generic.counts.texture == special.counts.texture == 4 + 2
     assert default_generic.counts.texture == 11 + 2
-    from smcheck.scene import load_scene
+    from smcheck.scene.schema import load_scene
 
     assert scene_defines(load_scene(shipped), {"STEPS": "4"}) == {"STEPS": "4"}
 
@@ -226,7 +226,7 @@ def test_exit_code_follows_the_specialised_build(tmp_path):
 NO_NUMPY_CHECK = (
     "import sys, io\n"
     ""
-    "from smcheck import budget\n"
+    "from smcheck.d3d9 import budget\n"
     "text, rc = budget.cmd_budget_scene({path!r}, stderr=io.StringIO())\n"
     "budget.cmd_budget_scene({path!r}, fmt='json', stderr=io.StringIO())\n"
     "assert rc == 0, text\n"

@@ -1,4 +1,4 @@
-"""The numerical stability guarantees of the shipped shaders (smcheck/stress.py, docs/stability.md).
+"""The numerical stability guarantees of the shipped shaders (smcheck/tools/stress.py, docs/stability.md).
 
 Probes of 16 quads (64 lanes) each, as ``smcheck stress`` runs them: the file takes a few seconds.
 """
@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pytest
 
-from smcheck import stress
+from smcheck.tools import stress
 
 QUADS = stress.DEFAULT_QUADS  # the same lanes as `smcheck stress`
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from smcheck import textures as T
+from smcheck.scene import textures as T
 
 
 @pytest.mark.parametrize("name", T.GENERATOR_NAMES)
@@ -115,6 +115,6 @@ def test_load_image_rejects_bad_files(tmp_path):
 
 
 def test_scene_loader_knows_exactly_the_generators_this_module_has():
-    from smcheck.scene import GENERATOR_NAMES as SCENE_NAMES
+    from smcheck.scene.schema import GENERATOR_NAMES as SCENE_NAMES
 
     assert sorted(SCENE_NAMES) == sorted(T.GENERATOR_NAMES)

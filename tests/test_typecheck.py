@@ -12,12 +12,12 @@ from pathlib import Path
 
 import pytest
 
-from smcheck import glsl_ast as A
-from smcheck.builtins import BUILTIN_FUNCTIONS, unavailable_reason
+from smcheck.frontend import glsl_ast as A
+from smcheck.frontend.builtins import BUILTIN_FUNCTIONS, unavailable_reason
 from smcheck.diagnostics import DiagnosticSink, SmcheckError
-from smcheck.frontend import compile_source
-from smcheck.typecheck import ERROR, check, fold, parse_swizzle
-from smcheck.types import FLOAT, INT, Type
+from smcheck.frontend.load import compile_source
+from smcheck.frontend.typecheck import ERROR, check, fold, parse_swizzle
+from smcheck.frontend.types import FLOAT, INT, Type
 
 
 def compile_ok(src: str):

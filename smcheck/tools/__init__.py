@@ -1,0 +1,1 @@
+"""Measurement and demonstration verbs: ``bench``, ``stress``, ``demo`` and their plots."""
