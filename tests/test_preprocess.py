@@ -264,9 +264,25 @@ def test_command_line_define_can_be_overridden_only_with_the_same_body():
 
 def test_command_line_function_like_define_and_reserved_name():
     assert body("int y = TWICE(3);", defines={"TWICE(x)": "(2 * x)"}) == "int y = (2 * 3);"
-    _, sink = run("void main() {}\n", {"GL_BAD": "1"})
+    _, sink = run("void main() {}\n", {"A__B": "1"})
     [diag] = sink.errors
-    assert diag.span is None and diag.message.startswith("-D GL_BAD=1: ") and "reserved" in diag.message
+    assert diag.span is None and diag.message.startswith("-D A__B=1: ") and "reserved" in diag.message
+
+
+def test_supported_extensions_are_predefined_macros():
+    es = "#version 100\n#ifdef GL_OES_standard_derivatives\nint d = GL_ES;\n#else\nint d = 0;\n#endif\n"
+    assert "int d = 1;" in body(es)
+    desktop = "#version 120\n#ifdef GL_OES_standard_derivatives\nint d = 1;\n#else\nint d = GL_ARB_shader_texture_lod + 1;\n#endif\n"
+    assert "int d = 1 + 1;" in body(desktop)
+
+
+def test_command_line_may_define_or_redefine_a_gl_name_but_source_may_not():
+    es = "#version 100\nint d = GL_OES_standard_derivatives;\n"
+    assert "int d = 0;" in body(es, defines={"GL_OES_standard_derivatives": "0"})
+    _, sink = run("void main() {}\n", {"GL_MY_EXT": "1"})
+    assert not sink.errors
+    _, sink = run("#define GL_MINE 1\n", {})
+    assert "reserved" in only_error(sink)[2]
 
 
 # --------------------------------------------------------------------------- conditionals

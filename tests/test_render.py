@@ -184,6 +184,20 @@ def test_scene_defines_and_override_defines(tmp_path, render):
     assert (render(scene, defines={"LEVEL": "3"}).color[render(scene).covered] == 3.0).all()
 
 
+@pytest.mark.gpu
+def test_es_extension_macros_pick_the_same_path_as_the_front_end(tmp_path, render):
+    """GL_ES and the supported extensions are predefined (GLSL §3.3) on both sides; a -D may
+    override one, so both sides take the same #ifdef branch."""
+    shader = ("#version 100\n#extension GL_OES_standard_derivatives : enable\nprecision mediump float;\n"
+              "void main() {\n#if defined(GL_ES) && GL_OES_standard_derivatives\n    gl_FragColor = vec4(0.25);\n"
+              "#else\n    gl_FragColor = vec4(0.75);\n#endif\n}\n")
+    scene = make_scene(tmp_path, shader)
+    image = render(scene)
+    assert (image.color[image.covered] == 0.25).all()
+    image = render(scene, defines={"GL_OES_standard_derivatives": "0"})
+    assert (image.color[image.covered] == 0.75).all()
+
+
 # ---------------------------------------------------------------- driver errors
 @pytest.mark.gpu
 def test_compile_errors_point_at_the_users_file(tmp_path, render):
@@ -232,8 +246,8 @@ def test_rewrite_es100_with_extensions_and_frag_data():
               "varying vec2 uv;\nuniform sampler2D t;\n"
               "void main() {\n  gl_FragData[0] = texture2DLodEXT(t, uv, 2.0);\n  gl_FragData[1] = textureCube(c, v);\n}\n")
     assert to_glsl330(source, {"STEPS": "8"}).text == (
-        "#version 330\n#line 1 1\n#define STEPS 8\n#line 2 0\n"
-        "\n#ifdef GL_ES\nprecision mediump float;\n#endif\n"
+        "#version 330\n#line 1 1\n#define STEPS 8\n#define smcheck_GL_ES 1\n#define smcheck_GL_EXT_shader_texture_lod 1\n#line 2 0\n"
+        "\n#ifdef smcheck_GL_ES\nprecision mediump float;\n#endif\n"
         "#line 1 2\nlayout(location = 0) out vec4 smcheck_FragData0;\nlayout(location = 1) out vec4 smcheck_FragData1;\n#line 6 0\n"
         "in vec2 uv;\nuniform sampler2D t;\n"
         "void main() {\n  smcheck_FragData0 = textureLod(t, uv, 2.0);\n  smcheck_FragData1 = texture(c, v);\n}\n"

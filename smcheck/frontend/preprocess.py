@@ -34,6 +34,25 @@ SUPPORTED_VERSIONS = (100, 110, 120, 130, 330)
 DEFAULT_VERSION = 110
 _PROFILES = {100: ("es",), 330: ("core", "compatibility")}  # profile words each version accepts
 EXTENSION_BEHAVIOURS = ("require", "enable", "warn", "disable")
+#: The extensions smcheck implements, by language (GLSL §3.3: each one an implementation supports
+#: is a predefined macro with the value 1, whether or not the shader enables it).
+SUPPORTED_EXTENSIONS = {
+    "desktop": ("GL_ARB_shader_texture_lod", "GL_ARB_explicit_attrib_location"),
+    "es": ("GL_OES_standard_derivatives", "GL_EXT_shader_texture_lod", "GL_OES_texture_3D"),
+}
+
+
+def predefined_macros(version: int, es: bool) -> dict[str, str]:
+    """The macros every shader of this language sees before its first line (§3.3).
+
+        >>> predefined_macros(100, True)["GL_OES_standard_derivatives"]
+        '1'
+    """
+    macros = {"__VERSION__": str(version)}
+    if es:
+        macros["GL_ES"] = "1"
+    macros.update((name, "1") for name in SUPPORTED_EXTENSIONS["es" if es else "desktop"])
+    return macros
 # An expansion that produces more tokens than this (for one line or directive) is cut off: the only
 # way to get there is exponential macro nesting, and we must not hang on it.
 EXPANSION_TOKEN_LIMIT = 200_000
@@ -484,9 +503,8 @@ class _Preprocessor:
         if self.content_seen:
             return
         self.content_seen = True
-        self._define_builtin("__VERSION__", str(self.version))
-        if self.es:
-            self._define_builtin("GL_ES", "1")
+        for name, value in predefined_macros(self.version, self.es).items():
+            self._define_builtin(name, value)
         for name, value in self.user_defines.items():
             self._define_from_command_line(name, value)
 
@@ -505,7 +523,9 @@ class _Preprocessor:
         self.synthetic_context = f"-D {name}={value}: "
         tokens = self._lex_synthetic(f"{name} {value}")
         if tokens and tokens[0].kind == "id":
-            self._define_macro(tokens[0], tokens)
+            if tokens[0].text.startswith("GL_"):  # -D may pick an extension path; #define may not
+                self.macros.pop(tokens[0].text, None)
+            self._define_macro(tokens[0], tokens, command_line=True)
         else:
             self.sink.error(None, f"{self.synthetic_context}expected a macro name", code="E-pp-define")
         self.synthetic_context = ""
@@ -723,9 +743,9 @@ class _Preprocessor:
             return
         self._define_macro(args[0], args)
 
-    def _define_macro(self, name: _Tok, tokens: list[_Tok]) -> None:
+    def _define_macro(self, name: _Tok, tokens: list[_Tok], command_line: bool = False) -> None:
         """``tokens`` = name, optional parameter list, body."""
-        if not self._check_macro_name(name, "define"):
+        if not self._check_macro_name(name, "define", command_line):
             return
         body_start, params = 1, None
         if len(tokens) > 1 and tokens[1].text == "(" and not tokens[1].space:
@@ -746,14 +766,14 @@ class _Preprocessor:
             self._error(name, f"macro '{name.text}' redefined with a different body", "E-pp-redefine")
         self.macros[name.text] = macro
 
-    def _check_macro_name(self, name: _Tok, directive: str) -> bool:
+    def _check_macro_name(self, name: _Tok, directive: str, command_line: bool = False) -> bool:
         if name.kind != "id":
             self._error(name, f"expected a macro name after #{directive}, got '{name.text}'", "E-pp-define")
             return False
         if name.text == "defined":
             self._error(name, "'defined' cannot be used as a macro name", "E-pp-reserved")
             return False
-        if name.text.startswith("GL_") or "__" in name.text:
+        if (name.text.startswith("GL_") and not command_line) or "__" in name.text:
             reason = "start with 'GL_'" if name.text.startswith("GL_") else "contain '__'"
             self._error(name, f"cannot #{directive} '{name.text}': macro names that {reason} are reserved",
                         "E-pp-reserved")

@@ -64,7 +64,13 @@ for _suffix in ("", "EXT", "ARB"):
         ("texture2DGrad", "textureGrad"), ("textureCubeGrad", "textureGrad"), ("texture2DProjGrad", "textureProjGrad"),
     ):
         _RENAMES.setdefault(_old + _suffix, _new)
-_TOKEN = re.compile(r"\bgl_FragData\s*\[\s*(\d+)\s*\]|\b(" + "|".join(sorted(_RENAMES, key=len, reverse=True)) + r")\b")
+
+
+def _token_pattern(renames: Mapping[str, str]) -> re.Pattern[str]:
+    return re.compile(r"\bgl_FragData\s*\[\s*(\d+)\s*\]|\b(" + "|".join(sorted(renames, key=len, reverse=True)) + r")\b")
+
+
+_TOKEN = _token_pattern(_RENAMES)
 
 
 @dataclass
@@ -115,15 +121,24 @@ def to_glsl330(source: str, defines: Mapping[str, str] | None = None) -> Rewritt
     source_version = number + (f" {profile}" if profile else "")
     legacy = int(number) < 140  # 100 (ES), 110, 120, 130; "300 es" and >= 140 compile as written
     header = ["#version 330" if legacy else lines[version_index].strip()]
-    if defines:
-        header += [f"#line 1 {DEFINES_STRING}"] + [f"#define {k} {v}" for k, v in defines.items()]
+    renames, token = _RENAMES, _TOKEN
+    header_defines = dict(defines or {})
+    if legacy:
+        gl_macros = _gl_macros(int(number), profile == "es" or number == "100", source, header_defines)
+        header_defines = {k: v for k, v in header_defines.items() if k not in gl_macros} | {
+            f"smcheck_{k}": v for k, v in gl_macros.items()}
+        if gl_macros:
+            renames = {**_RENAMES, **{k: f"smcheck_{k}" for k in gl_macros}}
+            token = _token_pattern(renames)
+    if header_defines:
+        header += [f"#line 1 {DEFINES_STRING}"] + [f"#define {k} {v}" for k, v in header_defines.items()]
     body_start = 0 if version_index is None else version_index + 1
     header.append(f"#line {body_start + 1} {SOURCE_STRING}")
     body = lines[body_start:]
     columns: dict[int, ColumnMap] = {}
     outputs: set[int] = set()
     if legacy:
-        body = [_rewrite_line(line, body_start + i + 1, columns, outputs) for i, line in enumerate(body)]
+        body = [_rewrite_line(line, body_start + i + 1, columns, outputs, renames, token) for i, line in enumerate(body)]
     line_texts = {body_start + i + 1: line for i, line in enumerate(body)}
     if legacy:
         body = _insert_declarations(body, body_start, outputs)
@@ -131,18 +146,30 @@ def to_glsl330(source: str, defines: Mapping[str, str] | None = None) -> Rewritt
     return Rewritten(text, source_version, legacy, line_texts, columns)
 
 
-def _rewrite_line(line: str, number: int, columns: dict[int, ColumnMap], outputs: set[int]) -> str:
+def _gl_macros(version: int, es: bool, source: str, defines: Mapping[str, str]) -> dict[str, str]:
+    """The reserved ``GL_`` macros the source uses that a 330 core context would not define as
+    smcheck's front end does (``GL_ES``, the extensions of the source's language, ``-D GL_…``):
+    the rewrite renames them ``smcheck_GL_…`` and defines those, since no shader may #define GL_…"""
+    from smcheck.frontend.preprocess import predefined_macros
+
+    wanted = {k: v for k, v in predefined_macros(version, es).items() if k.startswith("GL_")}
+    wanted.update((k, v) for k, v in defines.items() if k.startswith("GL_"))
+    return {k: v for k, v in wanted.items() if re.search(rf"\b{k}\b", source)}
+
+
+def _rewrite_line(line: str, number: int, columns: dict[int, ColumnMap], outputs: set[int],
+                  renames: Mapping[str, str] = _RENAMES, token: re.Pattern[str] = _TOKEN) -> str:
     extension = _EXTENSION.match(line)
     if extension and CORE_IN_330.fullmatch(extension.group(1)):
         return ""
     cmap = ColumnMap()
     pieces, last, shift = [], 0, 0
-    for match in _TOKEN.finditer(line):
+    for match in token.finditer(line):
         if match.group(1) is not None:
             outputs.add(int(match.group(1)))
             new = f"smcheck_FragData{match.group(1)}"
         else:
-            new = _RENAMES[match.group(2)]
+            new = renames[match.group(2)]
             if new == "smcheck_FragColor":
                 outputs.add(-1)
         pieces += [line[last:match.start()], new]
