@@ -2,8 +2,8 @@
 
 For each hand-built program of tests/test_emit_asm.py, each shipped shader (shaders/ps20 for all
 four profiles, shaders/ps30 for ps_3_0) and each corpus shader (tests/corpus/valid, all profiles):
-compile, :func:`smcheck.d3d9.emit_asm.emit_asm`, run the listing through
-/work/shared/reference/refcompile.sh (D3DAssemble + the validator probe) and tabulate whether it
+compile, :func:`smcheck.d3d9.emit_asm.emit_asm`, run the listing through the reference compiler's
+``refcompile.sh`` (D3DAssemble + the validator probe) and tabulate whether it
 assembles and Microsoft's counts of OUR asm against smcheck's counts of the same IR.  ps_2_x
 entries use the validator's exact counts, ps_3_0 the disassembler comment line (the only Microsoft
 number there), as docs/cost-model.md explains.
@@ -11,8 +11,10 @@ number there), as docs/cost-model.md explains.
     .venv/bin/python benchmarks/asm_validate.py            # table + tests/golden/asm/validated.json
     .venv/bin/python benchmarks/asm_validate.py --keep DIR # also keep the listings and reports
 
-Needs Wine and the reference compiler (``refcompile.sh --install`` once, as root).  CI has neither:
-it checks the recorded JSON instead (tests/test_emit_asm.py).
+Needs Wine and the reference compiler: ``../shared/reference/refcompile.sh`` relative to the
+repository root, or the script the ``REFCOMPILE`` environment variable names (``refcompile.sh
+--install`` once, as root; docs/references.md says what it is).  CI has neither: it checks the
+recorded JSON instead (tests/test_emit_asm.py).
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from __future__ import annotations
 import argparse
 import hashlib
 import json
+import os
 import re
 import subprocess
 import sys
@@ -35,7 +38,7 @@ from smcheck.d3d9.cost import count, fits  # noqa: E402
 from smcheck.diagnostics import SmcheckError  # noqa: E402
 from smcheck.d3d9.emit_asm import emit_asm, legalisation_slots, listing_slots, listing_temps  # noqa: E402
 
-REFCOMPILE = Path("/work/shared/reference/refcompile.sh")
+REFCOMPILE = Path(os.environ.get("REFCOMPILE") or ROOT / "../shared/reference/refcompile.sh")
 OUTPUT = ROOT / "tests" / "golden" / "asm" / "validated.json"
 PROFILES = ("ps_2_0", "ps_2_a", "ps_2_b", "ps_3_0")
 VALIDATOR = re.compile(r"MS validator \(exact[^)]*\): alu=(\d+) tex=(\d+) total=(\d+)")

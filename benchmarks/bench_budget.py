@@ -6,12 +6,13 @@ Rows (wall time of the whole command or loop, median of ``--runs`` fresh runs):
 - the same from another copy of the package (``--baseline-tree DIR``, a folder holding an
   ``smcheck/`` package, e.g. an older checkout): before/after numbers from the same run;
 - glslangValidator once per file (front end only: what a CI lint would otherwise run);
-- the reference compiler (``/work/shared/reference/refcompile.sh FILE PROFILE``, Microsoft's
-  d3dcompiler_47 under Wine) once per file and profile — slow, so it runs once (``--ref-runs``).
+- the reference compiler (``refcompile.sh FILE PROFILE``, Microsoft's d3dcompiler_47 under Wine:
+  ``../shared/reference/refcompile.sh`` relative to the repository root, or ``$REFCOMPILE``) once
+  per file and profile — slow, so it runs once (``--ref-runs``).
 
     .venv/bin/python benchmarks/bench_budget.py
     .venv/bin/python benchmarks/bench_budget.py --runs 5 --ref-runs 0    # skip the reference
-    .venv/bin/python benchmarks/bench_budget.py --ref-runs 0 --baseline-tree /tmp/old  # vs /tmp/old/smcheck
+    .venv/bin/python benchmarks/bench_budget.py --ref-runs 0 --baseline-tree ../old  # vs ../old/smcheck
 """
 
 from __future__ import annotations
@@ -26,7 +27,8 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_frontend import CORPUS, PYTHON, SMCHECK, corpus_files, wall_time  # noqa: E402
 
-REFCOMPILE = Path("/work/shared/reference/refcompile.sh")
+ROOT = Path(__file__).resolve().parent.parent
+REFCOMPILE = Path(os.environ.get("REFCOMPILE") or ROOT / "../shared/reference/refcompile.sh")
 PROFILES = ("ps_2_0", "ps_3_0")
 
 

@@ -5,8 +5,9 @@ Times, in the same process and run, median of ``--runs`` (>= 5):
 * ``run_scene`` on ``shaders/scenes/steep_parallax.toml`` (the real compiled ps_3_0 shader) with
   the numpy backend and, if numba is installed, the numba backend (``SceneRun.seconds``: the
   interpreter alone; numba's one-off compile is reported separately);
-* the speed baseline's best hand-written numpy kernel, variant (h) (tiled, quad table, packed
-  state), imported from /work/shared/reference/speed-baseline at run time, single thread;
+* against the speed baseline's best hand-written numpy kernel, variant (h) (tiled, quad table,
+  packed state, single thread): its recorded times in ``benchmarks/data/speed_baseline.toml``
+  (the kernel is not in this repository; the file names the runs they come from);
 * llvmpipe rendering the same scene (``render.render_scene(time_frames=...)``, which sets
   ``GALLIVM_PERF=no_aos_sampling``), wall time per frame with ``ctx.finish()``;
 * with ``--skips``: the numpy backend with each work saving of ``interp.Skip`` switched off, on
@@ -21,8 +22,8 @@ from __future__ import annotations
 import argparse
 import os
 import statistics
-import sys
 import time
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -33,7 +34,7 @@ from smcheck.scene.run import (compile_scene_shader, program_inputs, run_scene, 
 from smcheck.scene.schema import load_scene
 
 ROOT = Path(__file__).resolve().parent.parent
-BASELINE = Path("/work/shared/reference/speed-baseline")
+BASELINE = ROOT / "benchmarks/data/speed_baseline.toml"
 SCENE = ROOT / "shaders/scenes/steep_parallax.toml"
 
 
@@ -58,22 +59,12 @@ def interpreter(size: int, backend: str, runs: int) -> dict:
             "reads": float(np.nanmean(first.texture_reads))}
 
 
-def baseline_h(size: int, runs: int) -> dict | None:
-    if not (BASELINE / "common.py").exists():
+def baseline_h(size: int) -> dict | None:
+    """Kernel (h)'s recorded medians at ``size``: the median of the runs, and their range."""
+    recorded = tomllib.loads(BASELINE.read_text(encoding="utf-8"))["h"].get(str(size))
+    if not recorded:
         return None
-    sys.path.insert(0, str(BASELINE))
-    import common  # the speed baseline's kernels, read-only
-
-    hm, al = common.make_textures()
-    tex = common.MipTex(common.mip_chain(hm), common.mip_chain(al), np.float32, True)
-
-    def once():
-        start = time.perf_counter()
-        common.tiled(common.parallax_best, tex, size, size, False, 16384)
-        return time.perf_counter() - start
-    once()
-    med, lo, hi = median_ms(once, runs)
-    return {"median": med, "min": lo, "max": hi}
+    return {"median": statistics.median(recorded), "min": min(recorded), "max": max(recorded)}
 
 
 def llvmpipe(size: int, runs: int) -> dict | None:
@@ -129,7 +120,7 @@ def main() -> None:
         print("numba is not installed: only the numpy backend is timed (pip install '.[fast]')")
     for size in args.sizes:
         gl = llvmpipe(size, args.runs)
-        base = baseline_h(size, args.runs)
+        base = baseline_h(size)
         rows = {b: interpreter(size, b, args.runs) for b in backends}
         gl2 = llvmpipe(size, args.runs)  # again after the CPU work: the two should agree
         gl_ms = statistics.median([g["median"] for g in (gl, gl2) if g]) if gl else None
@@ -138,12 +129,12 @@ def main() -> None:
             print(f"  llvmpipe ({gl['renderer']}, no_aos_sampling): {gl_ms:.1f} ms "
                   f"(before {gl['median']:.1f}, after {gl2['median']:.1f})")
         if base:
-            print(f"  baseline (h), hand-written numpy: {base['median']:.0f} ms "
-                  f"({base['min']:.0f}-{base['max']:.0f})")
+            print(f"  baseline (h), hand-written numpy, recorded (not timed now): {base['median']:.0f} ms "
+                  f"(runs {base['min']:.0f}-{base['max']:.0f}; {BASELINE.relative_to(ROOT)})")
         for b, r in rows.items():
             ratios = []
             if base:
-                ratios.append(f"{r['median'] / base['median']:.2f}x (h)")
+                ratios.append(f"{r['median'] / base['median']:.2f}x (h) recorded")
             if gl_ms:
                 ratios.append(f"{r['median'] / gl_ms:.2f}x llvmpipe")
             print(f"  interpreter {b}: {r['median']:.0f} ms ({r['min']:.0f}-{r['max']:.0f}) = "

@@ -3,8 +3,8 @@
 Speed work on the middle end must not change a single instruction or count.  Run once with
 ``--write`` before changing anything, then without it after every change::
 
-    .venv/bin/python benchmarks/check_compile_identical.py --write /tmp/smcheck_ir_baseline
-    .venv/bin/python benchmarks/check_compile_identical.py /tmp/smcheck_ir_baseline
+    .venv/bin/python benchmarks/check_compile_identical.py --write ../ir-baseline
+    .venv/bin/python benchmarks/check_compile_identical.py ../ir-baseline
 
 Covers tests/corpus/valid, tests/corpus/unsupported, shaders/ps20 and shaders/ps30, each for
 ps_2_0, ps_2_a, ps_2_b and ps_3_0: ``format_ir`` text (or the error it raised) and
