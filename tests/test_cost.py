@@ -1,7 +1,7 @@
 """Cost model and register allocation on hand-built IR.
 
-The programs mirror Microsoft's listings in /work/shared/reference/refcompile/outputs (the same
-shaders, written the way smcheck's lowering emits them), so the expected numbers are Microsoft's:
+The programs mirror the reference compiler's listings of its test shaders (a)-(g) (docs/references.md
+section 5; the same shaders, written the way smcheck's lowering emits them), so the expected numbers are Microsoft's:
 (a) normal map ps_2_0 validator 10/2/12, ps_3_0 comment 11 (2, 9); (b) parallax 15/3/18;
 (c) steep parallax loop ps_3_0 comment 38 (3, 35); (g) five chained reads refused by ps_2_0.
 """

@@ -1,7 +1,7 @@
 """D3D9 assembly emission: golden listings, ps_2_0 legality rules, and Microsoft's verdict on them.
 
-The hand-built programs mirror Microsoft's listings (a), (b), (c) of
-/work/shared/reference/reference-compiler.md section 3.  ``tests/golden/asm/validated.json`` is
+The hand-built programs mirror Microsoft's listings (a), (b), (c) of the reference compiler's test
+shaders (tests/test_cost.py; docs/references.md section 5).  ``tests/golden/asm/validated.json`` is
 written by ``benchmarks/asm_validate.py``, which ran every listing through Microsoft's assembler and
 validator; CI has no Wine, so the last test checks that recorded verdict against today's code.
 """

@@ -306,9 +306,6 @@ def test_every_instruction_keeps_a_source_span():
 
 
 # ---------------------------------------------------------------- fxc-likeness and goldens
-REFERENCE = Path("/work/shared/reference/refcompile/shaders")
-
-
 def alu_tex(program):
     extra = {"lrp": 2, "nrm": 3, "pow": 3, "sincos": 8, "dp2add": 2, "crs": 2}
     alu = tex = 0
@@ -324,7 +321,7 @@ def alu_tex(program):
 
 
 def test_unrolled_steep_parallax_matches_microsofts_ps20_counts():
-    """refcompile (d): fxc's validator says 53 ALU + 9 TEX for this shader (reference-compiler.md §3)."""
+    """refcompile (d): fxc's validator says 53 ALU + 9 TEX for this shader (docs/references.md section 5)."""
     text = """#version 330
 uniform sampler2D heightMap; uniform sampler2D colorMap; uniform float heightScale;
 in vec2 uv; in vec3 V; out vec4 fragColor;

@@ -16,7 +16,7 @@ Two steps, the way a D3D9 back end does it:
 Inputs (``t#``/``v#``), uniforms and literals (``c#``) are not temps.  A ``load`` result is the
 local's own register, so its reads extend the local's range instead of needing a register.
 
-Example (listing (a) of reference-compiler.md, ps_2_0)::
+Example (Microsoft's normal-map listing (a), ps_2_0, as tests/test_cost.py builds it)::
 
     %1 = texld normalMap, %uv     r0  (full write, .xyz read)
     %2 = texld colorMap, %uv      r1  (read at the end)
