@@ -66,4 +66,3 @@ def check(unit: A.TranslationUnit, sink: DiagnosticSink) -> A.TranslationUnit:
     except Exception as exc:  # a checker bug must still surface as a diagnostic, not a traceback
         raise SmcheckError(Diagnostic("error", unit.span, f"internal error in the type checker: {exc!r}",
                                       "E-internal")) from exc
-

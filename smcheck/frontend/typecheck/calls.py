@@ -15,7 +15,6 @@ from dataclasses import replace
 from smcheck.frontend import glsl_ast as A
 from smcheck.frontend.builtins import BuiltinFunction, unavailable_reason
 from smcheck.frontend.glsl_ast import FunctionRef, Symbol
-from smcheck.frontend.types import Type, type_named
 from smcheck.frontend.typecheck.checker import (
     ERROR,
     CheckerBase,
@@ -26,6 +25,7 @@ from smcheck.frontend.typecheck.checker import (
     _signature,
     is_error,
 )
+from smcheck.frontend.types import Type, type_named
 
 _MODERN_NAME = {"texture2D": "texture", "textureCube": "texture", "texture3D": "texture",
                 "texture2DProj": "textureProj", "texture3DProj": "textureProj",
@@ -34,6 +34,8 @@ _MODERN_NAME = {"texture2D": "texture", "textureCube": "texture", "texture3D": "
 
 
 class CallChecker(CheckerBase):
+    """Calls of built-in and user functions, and constructors."""
+
     # -- calls and constructors -----------------------------------------
     def _expr_Call(self, e: A.Call) -> A.Expr:
         args = tuple(self.expr(a) for a in e.args)

@@ -8,11 +8,11 @@ value of a ``const``).  Free functions on the typed tree: they need no checker s
 from __future__ import annotations
 
 import math
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from smcheck.frontend import glsl_ast as A
 from smcheck.frontend.builtins import BUILTIN_FUNCTIONS
-from smcheck.frontend.types import INT, Type
 from smcheck.frontend.typecheck.checker import (
     _CHAIN_LINKS,
     _EQUALITY_OPS,
@@ -21,6 +21,7 @@ from smcheck.frontend.typecheck.checker import (
     _chain_base,
     is_error,
 )
+from smcheck.frontend.types import Type
 from smcheck.ir.foldxp import round_float32
 
 # The texture functions the constant folder must never treat as constant expressions.
@@ -55,6 +56,7 @@ def fold(e: A.Expr | None) -> Any:
     Scalars fold to Python bool/int/float (floats rounded to float32); vectors and matrices to a
     flat column-major tuple; arrays and structs to a tuple of element / field values.
 
+    >>> from smcheck.frontend.types import INT
     >>> fold(A.Binary(A.SPAN, "*", A.IntLit(A.SPAN, 4, ty=INT), A.IntLit(A.SPAN, 2, ty=INT), ty=INT))
     8
     """
@@ -95,6 +97,7 @@ def _fold(e: A.Expr) -> Any:
     for link in reversed(links):
         value = _fold_link(link, value)
     return value
+
 
 def _fold_link(e: A.Expr, inner: Any) -> Any:
     if isinstance(e, A.Binary):

@@ -15,9 +15,15 @@ from dataclasses import replace
 from smcheck.diagnostics import Span
 from smcheck.frontend import glsl_ast as A
 from smcheck.frontend.glsl_ast import Symbol
-from smcheck.frontend.types import INT, StructType, Type, type_named
-from smcheck.frontend.typecheck.checker import ERROR, CheckerBase, _contains_sampler, _precision_key, is_error
+from smcheck.frontend.typecheck.checker import (
+    ERROR,
+    CheckerBase,
+    _contains_sampler,
+    _precision_key,
+    is_error,
+)
 from smcheck.frontend.typecheck.constants import _coerce, fold, is_constant
+from smcheck.frontend.types import INT, StructType, Type, type_named
 
 _UNSUPPORTED_TYPES = {"uint", "uvec2", "uvec3", "uvec4", "sampler1D", "sampler1DShadow", "sampler2DShadow"}
 # The symbol kind an unsupported interface block's names get, by the block's storage qualifier.
@@ -26,6 +32,8 @@ _KNOWN_LAYOUTS = {"location", "index", "origin_upper_left", "pixel_center_intege
 
 
 class DeclarationChecker(CheckerBase):
+    """Type specifiers, structs, array sizes, precision, qualifiers, variables, blocks."""
+
     # -- types ----------------------------------------------------------
     def resolve_type(self, spec: A.TypeSpec) -> tuple[Type, A.TypeSpec]:
         """The :class:`Type` a :class:`TypeSpec` names, and the spec with its expressions typed."""

@@ -10,14 +10,13 @@ An operand already typed :data:`~smcheck.frontend.typecheck.checker.ERROR` makes
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
-from typing import Callable
 
 from smcheck.diagnostics import Span
 from smcheck.frontend import glsl_ast as A
 from smcheck.frontend.builtins import unavailable_reason
 from smcheck.frontend.glsl_ast import Symbol
-from smcheck.frontend.types import BOOL, FLOAT, INT, Type
 from smcheck.frontend.typecheck.checker import (
     _CHAIN_LINKS,
     _EQUALITY_OPS,
@@ -33,6 +32,7 @@ from smcheck.frontend.typecheck.checker import (
     is_error,
 )
 from smcheck.frontend.typecheck.constants import fold, is_constant
+from smcheck.frontend.types import BOOL, FLOAT, INT, VOID, Type
 
 _SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
 _VARIABLE_HINTS = {"gl_FragColor": "declare 'out vec4 fragColor;'", "gl_FragData": "declare 'out vec4' outputs",
@@ -40,6 +40,8 @@ _VARIABLE_HINTS = {"gl_FragColor": "declare 'out vec4 fragColor;'", "gl_FragData
 
 
 class ExpressionChecker(CheckerBase):
+    """Every expression kind but calls, one ``_expr_<Node>`` / ``_link_<Node>`` method each."""
+
     def expr(self, e: A.Expr) -> A.Expr:
         """``e`` typed.  A left-deep chain (``a + b + c``, ``s.a.b``, ``m[i][j]``) is typed from its
         innermost link outwards in a loop, so only real nesting costs recursion depth."""
@@ -278,7 +280,6 @@ class ExpressionChecker(CheckerBase):
         return f"cannot assign to {label} '{sym.name}' (read-only)" if label else None
 
 
-
 # ---------------------------------------------------------------- swizzles
 def parse_swizzle(name: str, size: int) -> tuple[tuple[int, ...], str | None]:
     """Component indices of ``.name`` on a vector of ``size``, or a message saying what is wrong.
@@ -323,4 +324,3 @@ def _linear_algebra(lt: Type, rt: Type) -> Type | None:
     if lt.is_vector and rt.is_matrix:
         return Type("float", rt.cols) if lt.rows == rt.rows else None
     return None
-

@@ -15,7 +15,6 @@ from smcheck.diagnostics import Span
 from smcheck.frontend import glsl_ast as A
 from smcheck.frontend.builtins import BUILTIN_FUNCTIONS
 from smcheck.frontend.glsl_ast import FunctionRef, Symbol
-from smcheck.frontend.types import VOID, Type
 from smcheck.frontend.typecheck.checker import (
     ERROR,
     CheckerBase,
@@ -26,9 +25,12 @@ from smcheck.frontend.typecheck.checker import (
     _signature,
     is_error,
 )
+from smcheck.frontend.types import VOID, Type
 
 
 class FunctionChecker(CheckerBase):
+    """Function definitions, prototypes and parameters; the whole-program function rules."""
+
     # -- functions ------------------------------------------------------
     def _function(self, fn: A.FunctionDecl) -> A.FunctionDecl:
         result, return_spec = self.resolve_type(fn.return_type)
@@ -200,4 +202,3 @@ def _has_break(s: A.Stmt | None) -> bool:
     if isinstance(s, A.Block):
         return any(_has_break(x) for x in s.stmts)
     return False  # a break inside a nested loop leaves only that loop
-

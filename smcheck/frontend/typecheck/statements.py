@@ -9,17 +9,20 @@ loop, so its length costs no recursion.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
-from typing import Any, Callable
+from typing import Any
 
 from smcheck.diagnostics import Span
 from smcheck.frontend import glsl_ast as A
-from smcheck.frontend.types import BOOL, INT, VOID
 from smcheck.frontend.typecheck.checker import CheckerBase, is_error
 from smcheck.frontend.typecheck.constants import fold, is_constant
+from smcheck.frontend.types import BOOL, INT, VOID
 
 
 class StatementChecker(CheckerBase):
+    """Every statement kind, one ``_stmt_<Node>`` method each."""
+
     def stmt(self, s: A.Stmt) -> A.Stmt:
         method: Callable = getattr(self, f"_stmt_{type(s).__name__}")
         return method(s)
