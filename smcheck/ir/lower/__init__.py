@@ -1,0 +1,70 @@
+"""Stage 4: the typed AST becomes the IR (``lower_program(unit, filename) -> ir.Program``).
+
+Decisions (docs/ir.md has the full list):
+
+* Every variable is a :class:`~smcheck.ir.nodes.Local` read with ``load`` and written with ``store``;
+  matrices are arrays of column slots, structs one slot tree per field.  Load/store forwarding
+  turns this into SSA code later.  Varyings and uniforms are read once, at the top of the program.
+* Outputs (``gl_FragColor``, ``gl_FragData[n]``, ``gl_FragDepth``, ``out`` variables) are locals
+  too; the ``output`` instructions come once, at the end, for the outputs the shader writes.
+* User functions are inlined at each call (D3D9 pixel shaders have no practical calls).  A
+  ``return`` that is not the function's last statement turns the body into a loop run once, left
+  by ``break``; so is ``main`` with an early return.
+* GLSL built-ins expand to D3D9 instructions the way fxc expands them (d3d9-profiles.md §3):
+  ``normalize(vec3)`` is ``nrm``, ``a/b`` is ``rcp`` + ``mul``, ``sqrt`` is ``rsq`` + ``rcp``,
+  ``sin``/``cos`` are the ``mad``/``frc``/``mad`` range reduction + ``sincos``, and so on.
+* ints and bools are floats: bools 0.0 / 1.0, int division truncates.
+* ``for (int i = C0; i < C1; i += C2)`` without writes to ``i`` in its body gets ``trip_count``
+  (``max_trips`` only when the body can ``break``, or the condition is ``i < C1 && ...``);
+  ``while`` / ``do`` loops get neither.
+* ``c ? a : b`` is a select, unless an arm contains a loop (a call to a march): then an If.
+
+    >>> from smcheck.frontend.load import compile_source
+    >>> fe = compile_source("void main() { gl_FragColor = vec4(0.5); }", "a.frag")
+    >>> print(ir.format_program(lower_program(fe.unit, "a.frag"), stable=True))
+    store local=$gl_FragColor.1, (0.5, 0.5, 0.5, 0.5)
+    %2:4 = load local=$gl_FragColor.1
+    output target=color0, %2
+
+The lowering is one class, :class:`_Lowerer`, composed of one mixin per kind of construct:
+
+================  ===============================================================================
+``builder``       state, value and place trees, emission, spans, locals, the driver
+``storage``       declarations' storage, uniforms, varyings, outputs, loads / stores, l-values
+``statements``    blocks, local declarations, ``if``, ``switch``, jumps, ``return``, ``discard``
+``loops``         ``for`` / ``while`` / ``do`` and their trip counts
+``inlining``      user functions, inlined at each call
+``expressions``   names, indexing, operators, comparisons, assignments, selects
+``calls``         constructors and the expansion of every GLSL built-in into D3D9 ops
+``constants``     constant values the lowering needs itself
+================  ===============================================================================
+
+Mixins rather than free functions taking the builder (mypyc's irbuild style): lowering is one
+recursive walk whose constructs call each other constantly (a statement lowers expressions, a
+call inlines statements), so methods keep those calls as plain ``self.rvalue(e)`` and no module
+imports another to recurse into it.  The methods one mixin calls on another are declared in
+:class:`~.builder.Builder`; the built-in expansions stay free functions in a table, as before.
+"""
+
+from __future__ import annotations
+
+from smcheck.frontend import glsl_ast as A
+from smcheck.ir import nodes as ir
+from smcheck.ir.lower.calls import CallLowering
+from smcheck.ir.lower.expressions import ExpressionLowering
+from smcheck.ir.lower.inlining import InliningLowering
+from smcheck.ir.lower.loops import LoopLowering
+from smcheck.ir.lower.statements import StatementLowering
+from smcheck.ir.lower.storage import StorageLowering
+
+__all__ = ["lower_program"]
+
+
+class _Lowerer(StorageLowering, StatementLowering, LoopLowering, InliningLowering, ExpressionLowering,
+               CallLowering):
+    """The whole lowering: every construct's rules over one :class:`~.builder.Builder` state."""
+
+
+def lower_program(unit: A.TranslationUnit, filename: str = "<none>") -> ir.Program:
+    """Lower a typed translation unit; user errors raise :class:`SmcheckError` (located)."""
+    return _Lowerer(unit, filename).run()
