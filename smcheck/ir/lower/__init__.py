@@ -10,7 +10,7 @@ Decisions (docs/ir.md has the full list):
 * User functions are inlined at each call (D3D9 pixel shaders have no practical calls).  A
   ``return`` that is not the function's last statement turns the body into a loop run once, left
   by ``break``; so is ``main`` with an early return.
-* GLSL built-ins expand to D3D9 instructions the way fxc expands them (d3d9-profiles.md §3):
+* GLSL built-ins expand to D3D9 instructions the way fxc expands them (docs/references.md section 4):
   ``normalize(vec3)`` is ``nrm``, ``a/b`` is ``rcp`` + ``mul``, ``sqrt`` is ``rsq`` + ``rcp``,
   ``sin``/``cos`` are the ``mad``/``frc``/``mad`` range reduction + ``sincos``, and so on.
 * ints and bools are floats: bools 0.0 / 1.0, int division truncates.

@@ -128,7 +128,7 @@ def _join(group: list[Src]) -> Src:
 
 
 # ---------------------------------------------------------------- built-in functions
-# Each expands a GLSL built-in into the D3D9 instructions fxc uses for it (d3d9-profiles.md §3).
+# Each expands a GLSL built-in into the D3D9 instructions fxc uses for it (docs/references.md section 4).
 def _per_component(L: Builder, x: Src, make: Callable[[Src], Src]) -> Src:
     """Apply a scalar-input op (sincos) to each component and gather the results."""
     return L.gather([make(_comp(x, i)) for i in range(x.width)])
