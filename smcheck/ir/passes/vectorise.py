@@ -15,7 +15,7 @@ the packed instruction takes the second one's place when nothing between them re
 else the first one's place when nothing between them computes a source of the second.  Per-component ops (``rcp``, ``exp``, ...) are paid per component anyway and stay.
 
 ps_3_0 only: ps_2_0 reads sources only through .xyzw, .yzxw, .zxyw, .wzyx or a replicate swizzle
-(d3d9-profiles.md §1a), and its fxc listings of the same shaders keep the scalar instructions.
+(docs/references.md section 1), and its fxc listings of the same shaders keep the scalar instructions.
 """
 
 from __future__ import annotations
