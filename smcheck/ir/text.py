@@ -34,8 +34,9 @@ Errors are located: ``<ir>:3:14: error: %7 is not defined above``.
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
-from typing import Any, Iterator, Union
+from typing import Any
 
 from smcheck.diagnostics import SmcheckError, Span
 from smcheck.ir.nodes import (Block, Break, Const, Continue, If, InputInfo, Inst, Item, Local, Loop, Program, Return,
@@ -43,7 +44,7 @@ from smcheck.ir.nodes import (Block, Break, Const, Continue, If, InputInfo, Inst
 from smcheck.ir.ops import OPS, TEXTURE_OPS
 
 _XYZW = "xyzw"
-_NUMBER = re.compile(r"-?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?")
+_NUMBER = re.compile(r"-?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?|-?inf|nan")  # folding can make inf and nan
 _VALUE = re.compile(r"%(\d+)(?:\.([xyzw]{1,4}))?")
 _LOCAL = re.compile(r"\$([^\s,]+)\.(\d+)")  # the name may hold dots (``s.field``): the id is the last part
 _SWIZZLE = re.compile(r"\.([xyzw]{1,4})")
@@ -52,6 +53,8 @@ _DEFINITION = re.compile(r"%(\d+):(\d+) = ")
 _ATTR = re.compile(r"([a-z_]+)=")
 _LOOP = re.compile(r"loop((?: (?:trips|max)=\d+)*) \{")
 _BUILTIN_INPUTS = {"gl_FragCoord": "frag_coord", "gl_FrontFacing": "front_facing", "gl_PointCoord": "point_coord"}
+_FLOW_ENDS: dict[str, type[Break | Continue | Return]] = {
+    "break": Break, "continue": Continue, "return": Return}
 _NEEDS = {"input": ("name",), "uniform": ("name",), "load": ("local",), "store": ("local",), "output": ("target",)}
 
 
@@ -72,7 +75,7 @@ def parse_program(text: str, file: str = "<ir>", profile: str | None = None) -> 
 class _Open:
     """An ``if`` or ``loop`` whose closing brace has not been read yet."""
 
-    item: Union[If, Loop]
+    item: If | Loop
     block: Block  # where the next lines go
     span: Span
 
@@ -113,9 +116,8 @@ class _Reader:
             self.push(If(cond, Block(), span=self.span(column, text)), column, text)
         elif text.startswith("loop"):
             self.push(self.loop_header(text, column), column, text)
-        elif text in ("break", "continue", "return"):
-            kind = {"break": Break, "continue": Continue, "return": Return}[text]
-            self.append(kind(span=self.span(column, text)))
+        elif text in _FLOW_ENDS:
+            self.append(_FLOW_ENDS[text](span=self.span(column, text)))
         else:
             self.append(self.inst(text, column))
 
@@ -129,7 +131,7 @@ class _Reader:
     def append(self, item: Item) -> None:
         (self.open[-1].block if self.open else self.program.body).items.append(item)
 
-    def push(self, item: Union[If, Loop], column: int, text: str) -> None:
+    def push(self, item: If | Loop, column: int, text: str) -> None:
         self.append(item)
         first = item.then if isinstance(item, If) else item.body
         self.open.append(_Open(item, first, self.span(column, text)))
@@ -169,7 +171,7 @@ class _Reader:
 
     # ------------------------------------------------------------ instructions
     def inst(self, text: str, column: int) -> Inst:
-        result = None
+        result: Value | None = None
         definition = _DEFINITION.match(text)
         rest, rest_column = text, column
         if definition:
@@ -281,13 +283,13 @@ def _split(text: str, column: int) -> Iterator[_Part]:
 
 
 # ---------------------------------------------------------------- Program tables
-def _rebuild_tables(program: Program, locals_: Any) -> None:
+def _rebuild_tables(program: Program, locals_: Iterable[Local]) -> None:
     """Fill ``program``'s tables from what its instructions read and write (see the module docstring)."""
     program.locals = list(locals_)
     widths: dict[Local, int] = {}
     lengths: dict[Local, int] = {}
     for inst in instructions(program.body):
-        name = inst.attrs.get("name")
+        name = str(inst.attrs.get("name"))  # input and uniform have one (_NEEDS)
         if inst.op == "input" and inst.result is not None:
             program.inputs.setdefault(name, InputInfo(name, inst.result.width, _BUILTIN_INPUTS.get(name)))
         elif inst.op == "uniform" and inst.result is not None:
