@@ -231,11 +231,29 @@ def reference_input(path: Path, scratch: Path) -> Path:
     return copy
 
 
+#: environment of every subprocess (see direct_python)
+ENV: dict[str, str] | None = None
+
+
+def direct_python(scratch: Path) -> None:
+    """Put this interpreter, as `python3`, first on the subprocesses' PATH.
+
+    refcompile.sh runs `python3 d3d9_exact.py ...` 4-6 times per run; where `python3` is a pyenv
+    shim each call costs 0.1 s on an idle machine and seconds on a loaded one, more than the
+    compiler itself. The helper is standard-library Python, so any Python 3 does.
+    """
+    global ENV
+    bin_dir = scratch / "bin"
+    bin_dir.mkdir(exist_ok=True)
+    (bin_dir / "python3").symlink_to(os.path.realpath(sys.executable))
+    ENV = {**os.environ, "PATH": f"{bin_dir}{os.pathsep}{os.environ.get('PATH', '')}"}
+
+
 def compile_one(refcompile: str, path: Path, profile: str) -> tuple[str, int]:
     with tempfile.TemporaryDirectory() as scratch:
         source = reference_input(path, Path(scratch))
         result = subprocess.run([refcompile, str(source), profile], capture_output=True, text=True,
-                                cwd=path.parent, timeout=300, check=False)
+                                cwd=path.parent, timeout=300, check=False, env=ENV)
     output = result.stdout + result.stderr
     if source != path:
         output = output.replace(str(source.parent) + "/", "<tmp>/")
@@ -261,19 +279,19 @@ def compile_pair(refcompile: str, path: Path) -> dict[str, tuple[str, int]]:
 
         source = reference_input(path, Path(scratch))
         first = subprocess.run([refcompile, "--keep", str(keep), str(source), PROFILES[0]],
-                               capture_output=True, text=True, cwd=path.parent, timeout=300, check=False)
+                               capture_output=True, text=True, cwd=path.parent, timeout=300, check=False, env=ENV)
         results[PROFILES[0]] = (clean(first.stdout + first.stderr), first.returncode)
         hlsl = keep / f"{source.stem}.hlsl"
         for profile in PROFILES[1:]:
             argv = [refcompile, str(hlsl), profile] if hlsl.exists() else [refcompile, str(source), profile]
-            run = subprocess.run(argv, capture_output=True, text=True, cwd=path.parent, timeout=300, check=False)
+            run = subprocess.run(argv, capture_output=True, text=True, cwd=path.parent, timeout=300, check=False, env=ENV)
             results[profile] = (clean(run.stdout + run.stderr), run.returncode)
     return results
 
 
 def glslang_accepts(path: Path) -> bool:
     """glslangValidator's verdict on the program as written (its own #version, stage from .frag)."""
-    result = subprocess.run(["glslangValidator", str(path)], capture_output=True, text=True, timeout=60, check=False)
+    result = subprocess.run(["glslangValidator", str(path)], capture_output=True, text=True, timeout=60, check=False, env=ENV)
     return result.returncode == 0
 
 
@@ -308,23 +326,30 @@ def run_all(refcompile: str, sources: list[Source], jobs: int, scratch: Path, ch
     start = time.perf_counter()
     done = 0
     total = len(sources) * len(PROFILES)
+
+    def both(src: Source) -> dict:
+        if check_glslang:
+            glslang[src.key] = glslang_accepts(paths[src.key])
+        return compile_pair(refcompile, paths[src.key])
+
+    def one(src: Source, profile: str) -> dict:
+        if check_glslang and profile == PROFILES[0]:
+            glslang[src.key] = glslang_accepts(paths[src.key])
+        return {profile: compile_one(refcompile, paths[src.key], profile)}
+
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         if shared_hlsl:
-            futures = {pool.submit(compile_pair, refcompile, paths[src.key]): (src, None) for src in sources}
+            futures = {pool.submit(both, src): src for src in sources}
         else:
-            futures = {pool.submit(compile_one, refcompile, paths[src.key], profile): (src, profile)
-                       for src in sources for profile in PROFILES}
-        if check_glslang:
-            for src in sources:
-                glslang[src.key] = glslang_accepts(paths[src.key])
+            futures = {pool.submit(one, src, profile): src for src in sources for profile in PROFILES}
         for future in concurrent.futures.as_completed(futures):
-            src, profile = futures[future]
-            pairs = future.result() if profile is None else {profile: future.result()}
+            src = futures[future]
+            pairs = future.result()
             for profile, (output, returncode) in pairs.items():
                 results[src.key][profile] = (output, returncode)
                 done += 1
                 if on_result:
-                    on_result(src, profile, output, returncode)
+                    on_result(src, profile, output, returncode, results=results, glslang=glslang)
                 print(f"[{done:5d}/{total}] {src.name:40s} {profile}: "
                       f"{'ok' if returncode == 0 else 'refused'}", flush=True)
     elapsed = time.perf_counter() - start
@@ -358,7 +383,7 @@ def collect_own(refcompile: str, jobs: int, files: list[str] | None) -> dict:
     LISTINGS.mkdir(parents=True, exist_ok=True)
     sources = path_sources("own", files)
 
-    def save_listing(src, profile, output, returncode):
+    def save_listing(src, profile, output, returncode, **_):
         (LISTINGS / f"{src.name}.{profile}.txt").write_text(f"// exit status {returncode}\n{output}")
 
     with tempfile.TemporaryDirectory() as scratch:
@@ -374,8 +399,10 @@ def collect_own(refcompile: str, jobs: int, files: list[str] | None) -> dict:
     return shaders
 
 
-def collect_compact(refcompile: str, kind: str, jobs: int, files: list[str] | None, seeds_spec: str) -> None:
+def collect_compact(refcompile: str, kind: str, jobs: int, files: list[str] | None, seeds_spec: str,
+                    resume: bool = False) -> None:
     target = GOLDEN / f"{kind}.json"
+    partial = target.with_name(f"{kind}.partial.json")     # checkpoint while a run is under way
     previous = json.loads(target.read_text()) if target.exists() else {}
     if kind == "generated":
         seeds = parse_seeds(seeds_spec)
@@ -386,16 +413,36 @@ def collect_compact(refcompile: str, kind: str, jobs: int, files: list[str] | No
         sources = path_sources(kind, files)
     if not sources:
         sys.exit(f"{kind}: no shaders")
-    with tempfile.TemporaryDirectory() as scratch:
-        results, glslang, elapsed = run_all(refcompile, sources, jobs, Path(scratch), kind == "generated",
-                                            shared_hlsl=True)
-    shaders: dict = dict(previous.get("shaders", {})) if files is not None else {}
-    for src in sources:
+    kept: dict = {}        # --resume: entries whose source is unchanged
+    if resume:
+        for document in (previous, json.loads(partial.read_text()) if partial.exists() else {}):
+            kept.update(document.get("shaders", {}))
+        kept = {s.key: kept[s.key] for s in sources
+                if s.key in kept and kept[s.key].get("source_sha256") == s.sha256()}
+        print(f"--resume: {len(kept)} of {len(sources)} shaders already collected")
+    todo = [s for s in sources if s.key not in kept]
+    fresh: dict = {}
+
+    def entry_of(src: Source, results: dict, glslang: dict) -> dict:
         entry: dict = {"source_sha256": src.sha256()}
         if kind == "generated":
             entry["glslang"] = glslang[src.key]
         entry["profiles"] = {p: compact(summarise(*results[src.key][p])) for p in PROFILES}
-        shaders[src.key] = entry
+        return entry
+
+    def checkpoint(src, profile, output, returncode, results=None, glslang=None):
+        if results is None or any(p not in results[src.key] for p in PROFILES):
+            return
+        fresh[src.key] = entry_of(src, results, glslang)
+        if len(fresh) % 25 == 0:
+            write_compact(partial, {"set": kind, "incomplete": True}, {**kept, **fresh})
+
+    with tempfile.TemporaryDirectory() as scratch:
+        results, glslang, elapsed = run_all(refcompile, todo, jobs, Path(scratch), kind == "generated",
+                                            on_result=checkpoint, shared_hlsl=True)
+    shaders: dict = dict(previous.get("shaders", {})) if files is not None else {}
+    for src in sources:
+        shaders[src.key] = kept[src.key] if src.key in kept else entry_of(src, results, glslang)
     head: dict = {"generator": "benchmarks/refcompile_collect.py", "set": kind, "reference": REFERENCE}
     if kind == "generated":
         from smcheck.tools import shadergen
@@ -403,13 +450,52 @@ def collect_compact(refcompile: str, kind: str, jobs: int, files: list[str] | No
         head["seeds"] = (previous.get("seeds", seeds_spec) if files is not None else seeds_spec)
         head["seed_rule"] = "seed s is generated as version shadergen.version_for_seed(s); keys are '<seed>:<version>'"
         head["glslang_accepted"] = sum(1 for e in shaders.values() if e.get("glslang"))
-    if files is None:
+    if files is None and not kept:
         head["batch"] = {"shaders": len(sources), "runs": len(sources) * len(PROFILES), "jobs": jobs,
                          "wall_s": round(elapsed, 1)}
+    elif files is None:
+        head["batch"] = {"shaders": len(sources), "resumed_with": len(kept), "runs": len(todo) * len(PROFILES),
+                         "jobs": jobs, "wall_s": round(elapsed, 1)}
     elif "batch" in previous:
         head["batch"] = previous["batch"]
     write_compact(target, head, shaders)
+    partial.unlink(missing_ok=True)
     print(f"wrote {target} ({len(shaders)} shaders)")
+
+
+def summary(kind: str) -> str:
+    """Markdown: per profile, how many shaders of the set's JSON compiled, and the refusals' codes."""
+    path = GOLDEN / ("refcompile.json" if kind == "own" else f"{kind}.json")
+    document = json.loads(path.read_text())
+    shaders = document["shaders"]
+    out = [f"{path.relative_to(ROOT)}: {len(shaders)} shaders"]
+    if "batch" in document:
+        b = document["batch"]
+        out[0] += f"; collected in {b['wall_s']} s wall with {b['jobs']} job(s) ({b['runs']} refcompile.sh runs)"
+    if "glslang_accepted" in document:
+        out[0] += f"; glslangValidator accepted {document['glslang_accepted']}"
+    out += ["", "| profile | compiled | refused | median total | 95th pct total | max total |",
+            "|---|---:|---:|---:|---:|---:|"]
+    codes_table = []
+    for profile in PROFILES:
+        entries = [e["profiles"][profile] for e in shaders.values()]
+        ok = [e for e in entries if e["compiled"]]
+        totals = sorted(e.get("total", e.get("approx_total", 0)) for e in ok)
+
+        def pct(q: float, totals: list = totals) -> int:
+            return totals[min(len(totals) - 1, int(q * len(totals)))] if totals else 0
+        n = len(entries)
+        out.append(f"| {profile} | {len(ok)} ({100 * len(ok) / n:.1f} %) | {n - len(ok)} | {pct(0.5)} | "
+                   f"{pct(0.95)} | {totals[-1] if totals else 0} |")
+        codes: dict[str, int] = {}
+        for e in entries:
+            if not e["compiled"]:
+                for code in e["error_codes"] or [e.get("refused_by", "?")]:
+                    codes[code] = codes.get(code, 0) + 1
+        for code, count in sorted(codes.items(), key=lambda kv: (-kv[1], kv[0])):
+            codes_table.append(f"| {profile} | {code} | {count} | {100 * count / n:.1f} % |")
+    out += ["", "| profile | error code | shaders | % of all |", "|---|---|---:|---:|"] + codes_table
+    return "\n".join(out)
 
 
 def from_listings() -> dict:
@@ -441,19 +527,29 @@ def main() -> int:
                              "their entries are merged into the existing JSON")
     parser.add_argument("--seeds", default=DEFAULT_SEEDS,
                         help=f"--set generated: FIRST:COUNT or a comma list (default {DEFAULT_SEEDS})")
+    parser.add_argument("--resume", action="store_true",
+                        help="realworld/generated: keep the entries (of the JSON or an interrupted run's "
+                             "<set>.partial.json) whose source is unchanged; compile only the rest")
+    parser.add_argument("--summary", action="store_true",
+                        help="compile nothing; print the set's compiled/refused shares and error codes (markdown)")
     parser.add_argument("--from-listings", action="store_true",
                         help="own set: re-derive refcompile.json from the saved listings (no Wine needed)")
     args = parser.parse_args()
+    if args.summary:
+        print(summary(args.kind))
+        return 0
     if args.from_listings:
         if args.kind != "own":
             sys.exit("--from-listings: only the own set keeps listings")
         write_json(from_listings())
         return 0
     refcompile = resolve_refcompile()
-    if args.kind == "own":
-        write_json(collect_own(refcompile, args.jobs, args.files))
-    else:
-        collect_compact(refcompile, args.kind, args.jobs, args.files, args.seeds)
+    with tempfile.TemporaryDirectory() as scratch:
+        direct_python(Path(scratch))
+        if args.kind == "own":
+            write_json(collect_own(refcompile, args.jobs, args.files))
+        else:
+            collect_compact(refcompile, args.kind, args.jobs, args.files, args.seeds, args.resume)
     return 0
 
 
