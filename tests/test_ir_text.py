@@ -15,7 +15,7 @@ from smcheck.frontend.load import load_shader
 from smcheck.ir.lower import lower_program
 from smcheck.ir.nodes import Program, format_program, instructions
 from smcheck.ir.text import parse_program
-from smcheck.ir.verify import check_program
+from smcheck.ir.verify import verify_program
 from smcheck.pipeline import compile_program
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -33,13 +33,13 @@ def test_golden_ir_reads_back_to_the_same_text(path):
     text = path.read_text(encoding="utf-8")
     program = parse_program(text, _rel(path))
     assert format_program(program, stable=True) + "\n" == text
-    check_program(program, after="parse")
+    verify_program(program, after="parse")
 
 
 def _programs(path: Path):
     """(label, Program) for the lowered IR and each profile's compiled IR (profiles that refuse the shader skipped)."""
     frontend = load_shader(path)
-    if not frontend.ok:
+    if not frontend.ok or frontend.unit is None:
         pytest.skip("the front end refuses it (tests/test_corpus.py covers why)")
     try:
         yield "lowered", lower_program(frontend.unit, str(path))
@@ -58,21 +58,21 @@ def test_shader_ir_reads_back_with_its_tables(path):
         text = format_program(compiled, stable=True)
         parsed = parse_program(text, f"{path.name}.{label}")
         assert format_program(parsed, stable=True) == text, label
-        check_program(parsed, after="parse", flow_control=True)
+        verify_program(parsed, after="parse", flow_control=True)
         _assert_same_tables(parsed, compiled, label)
 
 
 def _assert_same_tables(parsed: Program, compiled: Program, label: str) -> None:
     """The tables agree on everything the instructions show (unread entries have no text)."""
-    for name, info in parsed.inputs.items():
-        assert (info.width, info.builtin) == (compiled.inputs[name].width, compiled.inputs[name].builtin), label
+    for name, varying in parsed.inputs.items():
+        assert (varying.width, varying.builtin) == (compiled.inputs[name].width, compiled.inputs[name].builtin), label
     assert parsed.outputs == compiled.outputs, label
     assert parsed.samplers.keys() <= compiled.samplers.keys(), label
-    for name, info in parsed.samplers.items():
-        assert info.dim == compiled.samplers[name].dim, label
-    for name, info in parsed.uniforms.items():
-        assert info.width == compiled.uniforms[name].width, label
-        assert info.registers <= compiled.uniforms[name].registers, label  # only the registers read
+    for name, sampler in parsed.samplers.items():
+        assert sampler.dim == compiled.samplers[name].dim, label
+    for name, uniform in parsed.uniforms.items():
+        assert uniform.width == compiled.uniforms[name].width, label
+        assert uniform.registers <= compiled.uniforms[name].registers, label  # only the registers read
     used = dict.fromkeys(i.attrs["local"] for i in instructions(compiled.body) if "local" in i.attrs)  # print order
     assert [(x.name, x.width, x.array) for x in parsed.locals] == [(x.name, x.width, x.array) for x in used], label
 
@@ -103,6 +103,12 @@ def test_sources_keep_their_modifiers_and_instructions_their_flags():
     assert (a.swizzle, a.neg, a.abs) == ((2, 1, 0), True, True)
     assert b.ref.values == (1.0, -0.5, 0.25)
     assert dp3.span is not None and (dp3.span.line, dp3.span.column) == (2, 1)
+
+
+def test_constants_read_back_as_the_printer_writes_them():
+    text = ("%1:1 = input name=h\n%2:4 = add %1, (-0.0, 1e-05, 1e+16, 0.09090909090909091)\n"
+            "%3:1 = max %1, -inf\n%4:2 = vec nan, inf\n%5:1 = mul -|%1|, --2.5")
+    assert format_program(parse_program(text), stable=True) == text
 
 
 def test_structure_nests_and_indentation_is_free():
