@@ -29,8 +29,8 @@ from pathlib import Path
 import numpy as np
 
 from smcheck.backends import interp
-from smcheck.scene.run import (compile_scene_shader, program_inputs, run_scene, sampled_names,
-                              scene_textures, uniform_registers, with_resolution)
+from smcheck.scene.run import (compile_for_scene, program_inputs, run_scene, sampled_names, scene_textures,
+                               uniform_registers, with_resolution)
 from smcheck.scene.schema import load_scene
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -85,9 +85,11 @@ def skip_table(size: int, runs: int) -> None:
     print(f"\nwork savings, numpy backend, {size}^2, median of {runs} (ratio = off / on):")
     print(f"| scene | all on | {' | '.join(offs)} |")
     for path in sorted((ROOT / "shaders/scenes").glob("*.toml")):
-        scene, program, profile, *_ = compile_scene_shader(with_resolution(load_scene(path), size))
-        if profile != "ps_3_0":
+        scene = with_resolution(load_scene(path), size)
+        compiled = compile_for_scene(scene)
+        if not compiled.profile.flow_control:  # the savings skip work in loops
             continue
+        program = compiled.program
         from smcheck.scene.raster import rasterize
 
         lanes = rasterize(scene)

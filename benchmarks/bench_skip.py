@@ -2,9 +2,9 @@
 
 Each saving is switched on and off in the same process, the two runs interleaved, and the ratio
 of the medians is reported (off / on: above 1 means the saving pays).  Savings of the CPU path
-(``runscene.SceneSkip`` and ``specialise=``) are checked to leave the image and the counters
+(``smcheck.scene.run.SceneSkip`` and ``specialise=``) are checked to leave the image and the counters
 unchanged (``same`` column; the specialised program may round differently at fp24, so that row
-reports the largest colour difference instead).  The GPU rows time ``render.render_scene``: the
+reports the largest colour difference instead).  The GPU rows time ``smcheck.gpu.render.render_scene``: the
 first frame of the process (context, compile, upload), a steady frame (everything cached), a
 frame after ``clear_cache()`` (programs and textures rebuilt), and a second scene that shares the
 first one's textures.
@@ -30,7 +30,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from smcheck import textures  # noqa: E402
+from smcheck.scene import textures  # noqa: E402
 from smcheck.scene.run import SceneSkip, run_scene, with_resolution  # noqa: E402
 from smcheck.scene.schema import load_scene  # noqa: E402
 
