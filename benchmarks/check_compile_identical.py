@@ -8,7 +8,7 @@ Speed work on the middle end must not change a single instruction or count.  Run
 
 Covers tests/corpus/valid, tests/corpus/unsupported, shaders/ps20 and shaders/ps30, each for
 ps_2_0, ps_2_a, ps_2_b and ps_3_0: ``format_ir`` text (or the error it raised) and
-``budget.render_json`` of ``check_file``, and the ``emit_asm`` listing.  Exit status 1 lists the files that differ.
+``report.format_json`` of ``budget.check_file``, and the ``emit_asm`` listing.  Exit status 1 lists the files that differ.
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ def shader_files() -> list[Path]:
 
 def snapshot(path: Path, profile: str) -> dict[str, str]:
     """``{'ir': text, 'budget': json}`` for one shader and profile (errors recorded as text)."""
-    from smcheck.d3d9 import budget
+    from smcheck.d3d9 import budget, report
     from smcheck.pipeline import format_ir
     from smcheck.diagnostics import SmcheckError
 
@@ -37,8 +37,8 @@ def snapshot(path: Path, profile: str) -> dict[str, str]:
     except SmcheckError as exc:
         ir_text = "error:\n" + "\n".join(d.message for d in exc.diagnostics) + "\n"
     rel = path.relative_to(ROOT)
-    report = budget.render_json([budget.check_file(rel, profile)]) + "\n"
-    return {"ir": ir_text, "budget": report, "asm": _asm(path, profile)}
+    budget_json = report.format_json([budget.check_file(rel, profile)]) + "\n"
+    return {"ir": ir_text, "budget": budget_json, "asm": _asm(path, profile)}
 
 
 def _asm(path: Path, profile: str) -> str:

@@ -1,4 +1,9 @@
-"""Command-line interface.  Results go to stdout, diagnostics to stderr.
+"""Command-line interface: parses the arguments and hands each sub-command to its stage.
+
+Results go to stdout, diagnostics to stderr.  The stages do the work: ``pipeline.compile_shader``
+compiles, ``d3d9.budget`` checks budgets and ``d3d9.report`` reports them,
+``scene.run`` / ``gpu.render`` draw, ``tools.bench`` / ``tools.stress`` measure, and every file is
+written through ``output`` (temporary name, renamed on success).
 
 Exit codes: 0 success, 1 a shader has errors or does not fit, 2 usage error, 3 internal error.
 Sub-commands import their stage lazily so that ``smcheck parse`` / ``smcheck budget`` never load
@@ -13,6 +18,8 @@ import sys
 import traceback
 from pathlib import Path
 from typing import Sequence
+
+from smcheck.output import FileError, check_writable, finite_or_null, write_images, write_png
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
 SHADER_SUFFIXES = (".frag", ".fs", ".glsl")
@@ -95,80 +102,72 @@ def load_and_report(path: Path, defines: dict[str, str]):
 
 
 # ---------------------------------------------------------------- budget
-PROFILE_CHOICES = ("ps_2_0", "ps_2_a", "ps_2_b", "ps_3_0")
-
-
 def cmd_budget(args: argparse.Namespace) -> int:
-    from smcheck.d3d9 import budget
-    from smcheck.diagnostics import format_diagnostic
+    from smcheck.d3d9 import report
 
+    defines = parse_defines(args.define)
     if args.scene:
         if args.paths:
             raise UsageError("give shader paths or --scene, not both (a scene names its shader)")
-        text, code = budget.cmd_budget_scene(args.scene, args.profile, parse_defines(args.define), args.format)
+        text, code = report.cmd_budget_scene(args.scene, args.profile, defines, args.format)
         (sys.stderr if code == EXIT_USAGE else sys.stdout).write(text)
         return code
     files = expand_paths(args.paths or [str(shipped_shader_dir())])
-    defines = parse_defines(args.define)
-    results = [budget.check_file(path, args.profile, defines) for path in files]
-    for result in results:
-        for diag in result.diagnostics:
-            print(format_diagnostic(diag, result.sources), file=sys.stderr)
-    render = budget.render_json if args.format == "json" else budget.render_text
-    print(render(results))
-    return EXIT_OK if all(r.fits for r in results) else EXIT_FAIL
+    text, code = report.cmd_budget_files(files, args.profile, defines, args.format)
+    sys.stdout.write(text)
+    return code
 
 
 # ---------------------------------------------------------------- ir
 def cmd_ir(args: argparse.Namespace) -> int:
-    from smcheck.d3d9 import budget
-    from smcheck.diagnostics import SmcheckError, format_diagnostic
+    from smcheck.diagnostics import SmcheckError
+    from smcheck.pipeline import CompileError, compile_shader
 
     defines = parse_defines(args.define)
     status = EXIT_OK
     for path in expand_paths(args.files):
-        result = load_and_report(path, defines)
-        if not result.ok:
-            status = EXIT_FAIL
-            continue
-        text = result.sources.get(str(path), "")
-        profile, _ = budget.select_profile(path, text, args.profile)
         try:
-            listing = _listing(result, profile, args.emit)
-        except SmcheckError as exc:
-            for diag in exc.diagnostics:
-                print(format_diagnostic(diag, result.sources), file=sys.stderr)
+            compiled = compile_shader(path, args.profile, defines=defines)
+        except CompileError as exc:
+            print_located(exc.diagnostics, exc.sources)
             status = EXIT_FAIL
             continue
-        print(f"// {path} ({profile}, {args.emit})")
+        print_located(compiled.frontend.sink.items, compiled.sources)
+        try:
+            listing = _listing(compiled, args.emit)
+        except SmcheckError as exc:
+            print_located(exc.diagnostics, compiled.sources)
+            status = EXIT_FAIL
+            continue
+        print(f"// {path} ({compiled.profile.name}, {args.emit})")
         print(listing)
     return status
 
 
-def _listing(frontend_result, profile: str, emit: str) -> str:
+def _listing(compiled, emit: str) -> str:
     """The compiled program as IR text, D3D9 assembly or GLSL 330 (all from the same IR)."""
-    from smcheck.pipeline import compile_program, format_ir
-
     if emit == "ir":
-        return format_ir(frontend_result, profile)
-    program = compile_program(frontend_result, profile)
+        from smcheck.pipeline import format_ir
+
+        return format_ir(compiled)
     if emit == "asm":
         from smcheck.d3d9.emit_asm import emit_asm
 
-        return emit_asm(program, profile)
+        return emit_asm(compiled.program, compiled.profile)
     from smcheck.backends.emit_glsl import emit_glsl
 
-    return emit_glsl(program)
+    return emit_glsl(compiled.program)
+
+
+def print_located(diagnostics, sources) -> None:
+    """Diagnostics with caret excerpts from ``sources`` (file name -> text), to stderr."""
+    from smcheck.diagnostics import format_diagnostic
+
+    for diag in diagnostics:
+        print(format_diagnostic(diag, sources), file=sys.stderr)
 
 
 # ---------------------------------------------------------------- run / render / compare / demo
-PRECISION_CHOICES = ("fp32", "fp24", "fp16", "fp64")
-
-
-class CliError(Exception):
-    """A bad input file or output path of the image commands (exit 1, no traceback)."""
-
-
 def print_diagnostics(diagnostics) -> None:
     """Located diagnostics with caret excerpts from the files they name; unlocated ones as
     ``smcheck: error: ...``."""
@@ -205,108 +204,6 @@ def planned_outputs(args: argparse.Namespace, names: Sequence[str]) -> dict[str,
         check_writable(path, value)
         outputs[name] = path
     return outputs
-
-
-def check_writable(path: Path, shown: str | Path, folder_ok: bool = False) -> None:
-    """CliError unless a new file can be created next to ``path`` (and ``path`` is no folder).
-    With ``folder_ok``, ``path`` is a folder of outputs, made if missing: its nearest existing
-    ancestor must be a folder that takes new files."""
-    import tempfile
-
-    folder = path.parent
-    if folder_ok:
-        folder = path
-        while not folder.exists() and folder != folder.parent:
-            folder = folder.parent
-        if folder.is_file():
-            raise CliError(f"{shown}: {folder} is a file, not a folder")
-    if not folder.exists():
-        raise CliError(f"{shown}: folder {folder} does not exist")
-    if not folder.is_dir():
-        raise CliError(f"{shown}: {folder} is a file, not a folder")
-    if not folder_ok and path.is_dir():
-        raise CliError(f"{shown}: is a folder, expected a file name")
-    try:  # the only reliable test (root ignores modes; read-only mounts and /proc refuse anyway)
-        with tempfile.NamedTemporaryFile(dir=folder, prefix=".smcheck-probe-"):
-            pass
-    except OSError as exc:
-        raise CliError(f"{shown}: cannot write into {folder}: {exc.strerror or exc}") from None
-
-
-def replace_files(writers: Sequence[tuple[Path, object]]) -> None:
-    """Each ``write(tmp_path)`` fills a temporary file beside its target; only when every one
-    has succeeded are they renamed onto the targets.  A failed run never leaves a half-written
-    file, and never replaces one of the user's files while another output failed."""
-    import tempfile
-
-    staged: list[tuple[str, Path]] = []
-    try:
-        for path, write in writers:
-            fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent)
-            os.close(fd)
-            staged.append((tmp, path))
-            write(tmp)
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; outputs get the usual mode
-        for tmp, path in staged:
-            os.replace(tmp, path)
-    except OSError as exc:
-        raise CliError(f"{path}: cannot write: {exc.strerror or exc}") from None
-    finally:
-        for tmp, _ in staged:
-            Path(tmp).unlink(missing_ok=True)
-
-
-def png_writer(image):
-    """Float RGBA (NaN = transparent, compare.save_png's conversion) or uint8 RGB(A) as PNG."""
-    from smcheck.compare import save_png
-
-    return lambda tmp: save_png(tmp, image)
-
-
-def npy_writer(image):
-    import numpy as np
-
-    def save(tmp: str) -> None:
-        with open(tmp, "wb") as handle:
-            np.save(handle, np.ascontiguousarray(image, np.float32))
-
-    return save
-
-
-def text_writer(text: str):
-    return lambda tmp: Path(tmp).write_text(text, encoding="utf-8")
-
-
-def write_png(path: Path, image) -> None:
-    replace_files([(path, png_writer(image))])
-
-
-def write_outputs(outputs: dict[str, Path], color, heat=None) -> None:
-    writers = []
-    if "output" in outputs:
-        writers.append((outputs["output"], png_writer(color)))
-    if "npy" in outputs:
-        writers.append((outputs["npy"], npy_writer(color)))
-    if "heatmap" in outputs and heat is not None:
-        writers.append((outputs["heatmap"], png_writer(heatmap_image(*heat))))
-    replace_files(writers)
-
-
-def heatmap_image(*counts):
-    """Counts per pixel side by side, each scaled to its own maximum: black, red, yellow, white."""
-    import numpy as np
-
-    from smcheck.compare import to_unorm8
-
-    panels = []
-    for count in counts:
-        covered = ~np.isnan(count)
-        top = float(np.nanmax(count)) if covered.any() else 0.0
-        t = np.where(covered, np.nan_to_num(count) / (top or 1.0), 0.0)
-        panels.append(to_unorm8(np.stack([3 * t, 3 * t - 1, 3 * t - 2], axis=-1)))
-    return np.concatenate(panels, axis=1)
 
 
 def nanmean(values) -> float:
@@ -370,9 +267,9 @@ def image_from_spec(spec: str, defines: dict[str, str]):
         if not scene_path:
             raise UsageError(f"{spec}: expected a scene file after '{kind}:'")
         if shader and Path(shader).is_dir():
-            raise CliError(f"{spec}: {shader} is a folder, expected a shader file")
+            raise FileError(f"{spec}: {shader} is a folder, expected a shader file")
         if shader and not Path(shader).is_file():
-            raise CliError(f"{spec}: no such shader file {shader}")
+            raise FileError(f"{spec}: no such shader file {shader}")
         scene = load_scene_or_fail(scene_path)
         if kind == "render":
             return render(scene, defines, shader or None).color
@@ -388,25 +285,25 @@ def load_npy(path: str):
     import numpy as np
 
     if Path(path).is_dir():
-        raise CliError(f"{path}: is a folder, expected an .npy file")
+        raise FileError(f"{path}: is a folder, expected an .npy file")
     if not Path(path).is_file():
-        raise CliError(f"{path}: no such file (expected run:SCENE, render:SCENE[@SHADER] or an .npy file)")
+        raise FileError(f"{path}: no such file (expected run:SCENE, render:SCENE[@SHADER] or an .npy file)")
     try:
         image = np.load(path, allow_pickle=False)  # never unpickle a file someone handed us
     except (ValueError, OSError, EOFError) as exc:
-        raise CliError(f"{path}: not a readable .npy file ({exc})") from None
+        raise FileError(f"{path}: not a readable .npy file ({exc})") from None
     if not isinstance(image, np.ndarray):  # an .npz archive under another name
         image.close()
-        raise CliError(f"{path}: is an .npz archive, expected one array saved with numpy.save")
+        raise FileError(f"{path}: is an .npz archive, expected one array saved with numpy.save")
     if image.ndim == 2:
         image = image[..., None]
     if image.ndim != 3 or not 1 <= image.shape[2] <= 4 or not np.issubdtype(image.dtype, np.floating):
-        raise CliError(f"{path}: expected a float (height, width, 4) image, got {image.dtype} {image.shape}")
+        raise FileError(f"{path}: expected a float (height, width, 4) image, got {image.dtype} {image.shape}")
     if image.size == 0:
-        raise CliError(f"{path}: the image has no pixels ({image.shape[1]}x{image.shape[0]})")
+        raise FileError(f"{path}: the image has no pixels ({image.shape[1]}x{image.shape[0]})")
     if np.isinf(image).any():
         row, col = (int(i) for i in np.argwhere(np.isinf(image))[0][:2])
-        raise CliError(f"{path}: holds an infinite value at row {row} col {col} (images hold finite values, NaN off the quad)")
+        raise FileError(f"{path}: holds an infinite value at row {row} col {col} (images hold finite values, NaN off the quad)")
     return image.astype(np.float32, copy=False)
 
 
@@ -433,7 +330,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     result = runscene.run_scene(scene, profile=args.profile, precision=args.precision,
                                 defines=parse_defines(args.define))
     print_warnings(result.warnings)
-    write_outputs(outputs, result.color, heat=(result.executed, result.texture_reads))
+    write_images(outputs, result.color, heat=(result.executed, result.texture_reads))
     print(f"{args.scene}: ran {scene.shader_path.name} as {result.profile} ({result.profile_reason}), "
           f"{result.precision}, {scene.width}x{scene.height}, {int(result.covered.sum())} pixels in "
           f"{result.seconds * 1e3:.0f} ms; executed per pixel mean {nanmean(result.executed):.1f}, "
@@ -448,7 +345,7 @@ def cmd_render(args: argparse.Namespace) -> int:
     outputs = planned_outputs(args, ("output", "npy"))
     scene = load_scene_or_fail(args.scene)
     result = render(scene, parse_defines(args.define), time_frames=20 if args.time else 0)
-    write_outputs(outputs, result.color)
+    write_images(outputs, result.color)
     line = f"{args.scene}: rendered {scene.shader_path.name} on {result.renderer}, {scene.width}x{scene.height}"
     if args.time:
         gpu = "n/a" if result.gpu_ms is None else f"{result.gpu_ms:.2f} ms"
@@ -468,7 +365,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     a = image_from_spec(args.a, parse_defines(args.define))
     b = image_from_spec(args.b, parse_defines(args.define))
     if a.shape[:2] != b.shape[:2]:
-        raise CliError(f"image sizes differ: {args.a} is {a.shape[1]}x{a.shape[0]}, "
+        raise FileError(f"image sizes differ: {args.a} is {a.shape[1]}x{a.shape[0]}, "
                        f"{args.b} is {b.shape[1]}x{b.shape[0]}")
     result = compare_images(a, b)
     if outputs.get("diff"):
@@ -483,18 +380,6 @@ def cmd_compare(args: argparse.Namespace) -> int:
         print(f"smcheck: max_abs {result.max_abs:.6g} exceeds --tolerance {args.tolerance:g}", file=sys.stderr)
         return EXIT_FAIL
     return EXIT_OK
-
-
-def finite_or_null(value):
-    """JSON has no inf/NaN (a rendered image may hold inf): such numbers, in nested dicts and
-    lists, become null."""
-    import math
-
-    if isinstance(value, dict):
-        return {k: finite_or_null(v) for k, v in value.items()}
-    if isinstance(value, list):
-        return [finite_or_null(v) for v in value]
-    return None if isinstance(value, float) and not math.isfinite(value) else value
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
@@ -541,6 +426,9 @@ def _reporting_errors(command, args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from smcheck.d3d9.profiles import PRECISIONS, names
+
+    profile_choices = names()
     parser = _Parser(prog="smcheck", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
@@ -554,7 +442,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("budget", help="count slots, registers and dependent reads against a D3D9 profile")
     p.add_argument("paths", nargs="*", metavar="PATH", help="shader files or folders (default: the shipped shaders)")
-    p.add_argument("--profile", choices=PROFILE_CHOICES, help="profile for every shader (default: comment, folder, ps_3_0)")
+    p.add_argument("--profile", choices=profile_choices, help="profile for every shader (default: comment, folder, ps_3_0)")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
     p.add_argument("--scene", metavar="SCENE", help="also count the shader specialised on the scene's uniforms")
@@ -572,7 +460,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("ir", help="print the IR after the profile's passes (the program that is counted and run)")
     p.add_argument("files", nargs="+", metavar="FILE", help="shader files or folders")
-    p.add_argument("--profile", choices=PROFILE_CHOICES, help="profile (default: comment, folder, ps_3_0)")
+    p.add_argument("--profile", choices=profile_choices, help="profile (default: comment, folder, ps_3_0)")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.add_argument("--emit", choices=("ir", "asm", "glsl"), default="ir",
                    help="print the IR (default), D3D9 assembly, or GLSL 330 of the same program")
@@ -582,8 +470,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("scene", metavar="SCENE", help="scene file (.toml)")
     p.add_argument("-o", "--output", metavar="PNG", help="write the image as PNG")
     p.add_argument("--npy", metavar="NPY", help="write float32 RGBA (H, W, 4), NaN off the quad")
-    p.add_argument("--profile", choices=PROFILE_CHOICES, help="profile to compile and run for (default: scene, comment, folder)")
-    p.add_argument("--precision", choices=PRECISION_CHOICES, help="arithmetic (default: ps_3_0 fp32, ps_2_x fp24)")
+    p.add_argument("--profile", choices=profile_choices, help="profile to compile and run for (default: scene, comment, folder)")
+    p.add_argument("--precision", choices=PRECISIONS, help="arithmetic (default: ps_3_0 fp32, ps_2_x fp24)")
     p.add_argument("--heatmap", metavar="PNG", help="write executed instructions (left) and texture reads (right) per pixel")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.set_defaults(func=cmd_run)
@@ -619,7 +507,7 @@ def _user_error(exc: Exception) -> int | None:
     if isinstance(exc, SmcheckError):
         print_diagnostics(exc.diagnostics)
         return EXIT_FAIL
-    if isinstance(exc, CliError):
+    if isinstance(exc, FileError):
         print(f"smcheck: error: {exc}", file=sys.stderr)
         return EXIT_FAIL
     return None

@@ -1,8 +1,8 @@
-"""The budget report: profile choice, results, JSON schema and the text rendering.
+"""The budget report: profile choice, results, JSON schema and the text report.
 
-Until ``smcheck.pipeline`` lowers real shaders these tests put a stand-in ``smcheck.pipeline`` in
-``sys.modules`` that returns hand-built IR with spans into the checked file; the last test runs
-the real pipeline once it exists.
+Most tests put a stand-in for the middle end (``pipeline.compile_program``) under the real
+driver: it returns hand-built IR with spans into the checked file, so each count is known; the
+last tests run the real pipeline.
 """
 
 from __future__ import annotations
@@ -16,10 +16,12 @@ from pathlib import Path
 
 import pytest
 
-from smcheck.d3d9 import budget
-from smcheck.ir import nodes as ir
-from smcheck.d3d9.budget import check_file, render_json, render_text, select_profile
+from smcheck import pipeline
+from smcheck.d3d9.budget import check_file
+from smcheck.d3d9.report import format_json, format_text
 from smcheck.diagnostics import SmcheckError, Span
+from smcheck.ir import nodes as ir
+from smcheck.pipeline import select_profile
 
 SHADER = """\
 uniform sampler2D heightMap;
@@ -58,18 +60,16 @@ def chain_program(path: str, reads: int) -> ir.Program:
 @pytest.fixture
 def fake_compile(monkeypatch):
     """A stand-in lowering: ``reads`` chained reads; ps_2_0 + 'LOOP' in the source fails like X3511."""
-    module = types.ModuleType("smcheck.pipeline")
-    module.reads = 3
+    settings = types.SimpleNamespace(reads=3)
 
-    def compile_program(frontend, profile, constants=None):
+    def compile_program(frontend, profile, *, constants=None, precision=None, check_each_pass=False):
         text = frontend.sources[frontend.filename]
-        if "LOOP" in text and profile == "ps_2_0":
+        if "LOOP" in text and profile.name == "ps_2_0":
             raise SmcheckError.at(Span(frontend.filename, 2, 1), "unable to unroll loop", code="X3511")
-        return chain_program(frontend.filename, module.reads)
+        return chain_program(frontend.filename, settings.reads)
 
-    module.compile_program = compile_program
-    monkeypatch.setitem(sys.modules, "smcheck.pipeline", module)
-    return module
+    monkeypatch.setattr(pipeline, "compile_program", compile_program)
+    return settings
 
 
 def write(tmp_path: Path, relative: str, text: str = SHADER) -> Path:
@@ -125,7 +125,7 @@ def test_lowering_errors_become_diagnostics(tmp_path, fake_compile):
     result = check_file(path)
     assert not result.fits and result.counts is None
     assert [(d.code, d.span.line) for d in result.diagnostics] == [("X3511", 2)]
-    payload = json.loads(render_json([result]))["results"][0]
+    payload = json.loads(format_json([result]))["results"][0]
     assert payload["counts"]["executed_max"] is None and payload["counts"]["total"] == 0
 
 
@@ -133,7 +133,7 @@ def test_front_end_errors_become_diagnostics(tmp_path, fake_compile):
     result = check_file(write(tmp_path, "bad.frag", "void main() { gl_FragColor = vec4(1.0) }\n"))
     assert not result.fits and result.counts is None
     assert result.diagnostics and all(d.span is None or d.span.line == 1 for d in result.diagnostics)
-    assert "not counted" in render_text([result], use_rich=False)
+    assert "not counted" in format_text([result], use_rich=False)
 
 
 def test_unreadable_file_is_a_diagnostic(tmp_path, fake_compile):
@@ -144,7 +144,7 @@ def test_unreadable_file_is_a_diagnostic(tmp_path, fake_compile):
 # ---------------------------------------------------------------- JSON
 def test_json_has_exactly_the_documented_shape(tmp_path, fake_compile):
     results = [check_file(write(tmp_path, "ps20/a.frag")), check_file(write(tmp_path, "ps30/b.frag"))]
-    payload = json.loads(render_json(results))
+    payload = json.loads(format_json(results))
     assert list(payload) == ["results"]
     keys = ["arithmetic", "texture", "total", "temps", "float_constants", "inputs", "samplers",
             "dependent_order", "executed_max"]
@@ -160,7 +160,7 @@ def test_json_has_exactly_the_documented_shape(tmp_path, fake_compile):
 
 def test_json_diagnostics_fields(tmp_path, fake_compile):
     fake_compile.reads = 5
-    payload = json.loads(render_json([check_file(write(tmp_path, "ps20/deep.frag"))]))
+    payload = json.loads(format_json([check_file(write(tmp_path, "ps20/deep.frag"))]))
     (diag,) = payload["results"][0]["diagnostics"]
     assert list(diag) == ["severity", "line", "column", "code", "message"]
     assert diag["severity"] == "error" and diag["line"] == 9 and "4th-order" in diag["message"]
@@ -174,7 +174,7 @@ def test_text_report(tmp_path, fake_compile, use_rich):
     deep = check_file(write(tmp_path, "ps20/deep.frag"))
     fake_compile.reads = 2
     ok = check_file(write(tmp_path, "ps20/ok.frag"))
-    text = render_text([deep, ok], use_rich=use_rich)
+    text = format_text([deep, ok], use_rich=use_rich)
     row = next(line for line in text.splitlines() if "dependent order" in line)
     assert "4" in row and "3" in row and "✗" in row
     texture_row = next(line for line in text.splitlines() if "texture slots" in line)
@@ -189,9 +189,9 @@ def test_text_report(tmp_path, fake_compile, use_rich):
 def test_text_does_not_depend_on_the_terminal(tmp_path, fake_compile, monkeypatch):
     result = check_file(write(tmp_path, "ps20/ok.frag"))
     monkeypatch.setenv("COLUMNS", "200")
-    wide = render_text([result])
+    wide = format_text([result])
     monkeypatch.setenv("COLUMNS", "30")
-    assert render_text([result]) == wide
+    assert format_text([result]) == wide
 
 
 # ---------------------------------------------------------------- no numpy, real pipeline
@@ -199,9 +199,9 @@ def test_budget_path_does_not_import_numpy(tmp_path):
     path = write(tmp_path, "ps20/a.frag")
     code = (
         "import sys\n"
-        "from smcheck.d3d9 import budget\n"
+        "from smcheck.d3d9 import budget, report\n"
         f"r = budget.check_file({str(path)!r})\n"
-        "budget.render_text([r]); budget.render_json([r])\n"
+        "report.format_text([r]); report.format_json([r])\n"
         "assert 'numpy' not in sys.modules, 'numpy imported'\n"
         "assert 'moderngl' not in sys.modules, 'moderngl imported'\n"
     )

@@ -151,3 +151,19 @@ def test_ir_reports_a_loop_ps_2_0_cannot_unroll(capsys):
     assert main(["ir", "shaders/ps30/pom.frag", "--profile", "ps_2_0"]) == 1
     err = capsys.readouterr().err
     assert "shaders/ps30/pom.frag:46:5: error: unable to unroll loop" in err
+
+
+def test_ir_reports_an_unknown_profile_in_the_comment_at_the_comment(tmp_path, capsys):
+    shader = tmp_path / "x.frag"
+    shader.write_text("// smcheck: profile=ps_9_9\nvoid main() { gl_FragColor = vec4(1.0); }\n", encoding="utf-8")
+    code, _, err = smcheck(capsys, "ir", shader)
+    assert code == 1 and f"{shader}:1:21: error: unknown profile 'ps_9_9' (known: ps_2_0, ps_2_a, ps_2_b, ps_3_0)" in err
+
+
+def test_profile_and_precision_choices_come_from_the_profile_data(capsys):
+    from smcheck.d3d9.profiles import PRECISIONS, names
+
+    code, _, err = smcheck(capsys, "budget", "--profile", "ps_1_4")
+    assert code == 2 and all(name in err for name in names())
+    code, _, err = smcheck(capsys, "run", "x.toml", "--precision", "fp8")
+    assert code == 2 and all(mode in err for mode in PRECISIONS)

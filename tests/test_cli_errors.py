@@ -17,8 +17,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from smcheck import cli
 from smcheck.cli import main
+from smcheck import output
+from smcheck.output import finite_or_null
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENE_TEXT = (ROOT / "shaders" / "scenes" / "normal_map.toml").read_text().replace(
@@ -272,7 +273,7 @@ def test_compare_json_with_an_infinite_difference_stays_json():
     a = np.zeros((2, 2, 4), np.float32)
     b = a.copy()
     b[0, 0, 0] = np.inf
-    data = cli.finite_or_null(compare_images(a, b).to_json())
+    data = finite_or_null(compare_images(a, b).to_json())
     assert data["max_abs"] is None and data["psnr_db"] is None and data["pixels"] == 4
     assert compare_images(b, b.copy()).max_abs == 0.0  # equal infinities do not differ
 
@@ -336,7 +337,7 @@ def test_a_write_that_fails_midway_replaces_none_of_the_outputs(outputs, capsys,
             raise OSError(28, "No space left on device")
         return write
 
-    monkeypatch.setattr(cli, "npy_writer", disk_full)
+    monkeypatch.setattr(output, "npy_writer", disk_full)
     path = scene(outputs, name="s.toml")
     code, _, err = smcheck(capsys, "run", path, "-o", outputs / "keep.png", "--npy", outputs / "x.npy")
     assert code == 1 and err.strip().endswith("x.npy: cannot write: No space left on device")

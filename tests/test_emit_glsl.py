@@ -31,11 +31,11 @@ from smcheck.diagnostics import SmcheckError
 from smcheck.backends.emit_glsl import TEMPLATES, emit_glsl, float_literal
 from smcheck.frontend.load import compile_source, load_shader
 from smcheck.ir.nodes import Const, Inst, Src, Value
-from smcheck.ir.verify import check_program
+from smcheck.ir.verify import verify_program
 from smcheck.ir.ops import OPS, result_width
 from smcheck.gpu.render import gl_context, render_scene
 from smcheck.scene.raster import rasterize
-from smcheck.scene.run import compile_scene_shader, program_inputs, run_scene, with_resolution
+from smcheck.scene.run import compile_for_scene, program_inputs, run_scene, with_resolution
 from smcheck.scene.schema import load_scene
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -144,7 +144,7 @@ def op_program(op: str, widths: tuple[int, ...], sat: bool, modifier: str = "pla
         items.append(Inst("vec", (Src(result), Src(Const((0.0,) * (4 - result.width)))), out))
     items.append(Inst("output", (Src(out),), attrs={"target": "color0"}))
     program = ir.Program(ir.Block(items), inputs=inputs, outputs={"color0": 4}, file=f"<{op}>", profile="ps_3_0")
-    check_program(program, after="test")
+    verify_program(program, after="test")
     return program
 
 
@@ -378,7 +378,7 @@ def test_loops_arrays_matrices_and_discard_survive(tmp_path, profile):
     (tmp_path / "constructs.frag").write_text(CONSTRUCTS_SHADER, encoding="utf-8")
     (tmp_path / "scene.toml").write_text(CONSTRUCTS_SCENE, encoding="utf-8")
     scene = load_scene(tmp_path / "scene.toml")
-    _, program, *_ = compile_scene_shader(scene, profile=profile)
+    program = compile_for_scene(scene, profile=profile).program
     glsl = emit_glsl(program)
     assert ("do {" in glsl) == (profile == "ps_3_0") and "roundEven" in glsl
     original, emitted = render_scene(scene), render_scene(scene, shader_source_override=glsl)
@@ -398,7 +398,7 @@ def scene_cases() -> list[tuple[Path, str, str]]:
 def compile_for(scene, profile: str, mode: str) -> ir.Program:
     """The program ``smcheck run`` executes (generic), or the one ``budget --scene`` counts."""
     if mode == "generic":
-        return compile_scene_shader(scene, profile=profile)[1]
+        return compile_for_scene(scene, profile=profile).program
     frontend = load_shader(scene.shader_path, dict(scene.defines))
     return compile_program(frontend, profile, constants=dict(scene.uniforms))
 

@@ -26,7 +26,7 @@ from irbuild import op_shapes
 from smcheck.backends import interp
 from smcheck.backends import interp_numba
 from smcheck.ir import nodes as ir
-from smcheck.ir.verify import check_program
+from smcheck.ir.verify import verify_program
 from smcheck.ir.ops import OPS, result_width
 from smcheck.backends.precision import precision_mode
 
@@ -115,7 +115,7 @@ def case_program(cases: list[Case]) -> tuple[ir.Program, list[Case]]:
     program = ir.Program(ir.Block(items), inputs={**{n: ir.InputInfo(n, 4) for n in inputs},
                                                   "case": ir.InputInfo("case", 1)},
                          outputs={"color0": 4}, locals=[result], file="<numba ops>", profile="ps_3_0")
-    check_program(program, after="test")
+    verify_program(program, after="test")
     return program, cases
 
 

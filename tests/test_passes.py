@@ -6,7 +6,7 @@ import pytest
 from smcheck.ir import nodes as ir
 from smcheck.diagnostics import SmcheckError
 from smcheck.ir.nodes import Block, Break, If, Inst, Local, Loop, Src, Value, const
-from smcheck.ir.verify import IRError, check_program
+from smcheck.ir.verify import IRError, verify_program
 from smcheck.ir.passes import (context_for, copyprop, cse, dce, dotrows, fold, ifconvert, madfuse, mem2reg, modifiers,
                             pipeline_for, powsplit, run_pipeline, schedule, selects, specialise, unroll, vectorise)
 from smcheck.ir.passes.util import negate
@@ -53,7 +53,7 @@ class Builder:
 
 def run(module, program, profile="ps_2_0", **kw):
     changed = module.run(program, context_for(profile, **kw))
-    check_program(program, after=module.NAME, flow_control=True)
+    verify_program(program, after=module.NAME, flow_control=True)
     return changed
 
 
@@ -482,7 +482,7 @@ def test_unroll_masks_break_then_ifconvert_leaves_straight_line_code():
     for _ in range(6):
         for module in (mem2reg, fold, copyprop, cse, dce):
             module.run(b.program, ctx)
-    check_program(b.program, after="test", flow_control=False)
+    verify_program(b.program, after="test", flow_control=False)
     assert not any(isinstance(i, (If, Loop)) for i in ir.walk(b.program.body))
     # h = 0.25 * (number of steps before h >= x): check with the numpy interpreter of the op table
     assert "load" not in ops(b.program) and ops(b.program).count("sge") >= 1
@@ -518,20 +518,20 @@ def test_ircheck_names_the_pass_and_the_problem():
     x = b.input("x", 2)
     b.block.items.insert(0, Inst("mul", (x, x), Value(2)))  # use before definition
     with pytest.raises(IRError, match="after pass 'mybad'.*not defined"):
-        check_program(b.program, after="mybad")
+        verify_program(b.program, after="mybad")
     b2 = Builder()
     y = b2.input("y", 2)
     b2.op("dp3", y, y, width=1)
     with pytest.raises(IRError, match="source widths"):
-        check_program(b2.program, after="x")
+        verify_program(b2.program, after="x")
     b3 = Builder()
     b3.block.items.append(Break())
     with pytest.raises(IRError, match="outside a loop"):
-        check_program(b3.program)
+        verify_program(b3.program)
     b4 = Builder()
     b4.block.items.append(Loop(Block([Break()])))
     with pytest.raises(IRError, match="without flow control"):
-        check_program(b4.program, flow_control=False)
+        verify_program(b4.program, flow_control=False)
 
 
 def test_pipelines_per_profile():

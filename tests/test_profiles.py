@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import ast
 import re
 from pathlib import Path
 
@@ -43,6 +44,26 @@ def test_microsoft_cost_differences_between_validator_and_comment_line():
     assert get_profile("ps_2_b").costs == p20.costs  # inherits the ps_2_0 table
 
 
+def test_profile_names_and_facts_come_from_the_data():
+    assert profiles.names() == tuple(load_profiles()) == ("ps_2_0", "ps_2_a", "ps_2_b", "ps_3_0")
+    assert profiles.default_profile() == "ps_3_0"
+    by_name = {name: get_profile(name) for name in profiles.names()}
+    assert [p.folder for p in by_name.values()] == ["ps20", "ps2a", "ps2b", "ps30"]
+    assert [p.assembly_version for p in by_name.values()] == ["ps_2_0", "ps_2_x", "ps_2_x", "ps_3_0"]
+    assert [p.default_precision for p in by_name.values()] == ["fp24", "fp24", "fp24", "fp32"]
+    assert [p.flow_control for p in by_name.values()] == [False, False, False, True]
+    assert [p.has_abs_modifier for p in by_name.values()] == [False, False, False, True]
+    assert [p.rules.vectorise for p in by_name.values()] == [False, False, False, True]
+    assert [p.limits.arbitrary_swizzle for p in by_name.values()] == [False, True, False, True]
+    assert get_profile(by_name["ps_2_a"]) is by_name["ps_2_a"]  # a Profile passes through
+
+
+def test_precision_names_are_the_interpreter_modes():
+    from smcheck.backends.precision import ROUNDERS
+
+    assert set(profiles.PRECISIONS) == set(ROUNDERS)
+
+
 def test_unknown_profile_name_is_a_diagnostic():
     with pytest.raises(SmcheckError, match="unknown profile 'ps_1_4'"):
         get_profile("ps_1_4")
@@ -68,7 +89,17 @@ def _load_edited(tmp_path: Path, which: str, old: str, new: str) -> None:
         ("profiles", r"^temps = 12 ", "tmeps = 12 ", "[ps_2_0].tmeps", "unknown key"),
         ("profiles", r"^loop_iterations_max = 255", 'loop_iterations_max = "unlimited"',
          "[ps_3_0].loop_iterations_max", "expected a non-negative integer"),
-        ("profiles", r"^\[ps_2_b\]", "[ps_2_c]", "[ps_2_c]", "unknown profile"),
+        ("costs", r"^\[ps_2_b\]", "[ps_2_c]", "[ps_2_c]", "unknown profile"),
+        ("profiles", r'^default_precision = "fp24"', 'default_precision = "fp12"', "[ps_2_0].default_precision",
+         "expected one of fp32, fp24, fp16, fp64"),
+        ("profiles", r"^default_precision = .*\n", "", "[ps_2_0].default_precision", "missing"),
+        ("profiles", r"^shader_model = 2", "shader_model = 4", "[ps_2_0].shader_model", "expected one of 2, 3"),
+        ("profiles", r'^folder = "ps20"', "folder = 20", "[ps_2_0].folder", "expected a non-empty string"),
+        ("profiles", r"^arbitrary_swizzle = false.*\n", "", "[ps_2_0].arbitrary_swizzle", "missing"),
+        ("profiles", r'^default = "ps_3_0"', 'default = "ps_4_0"', "default", "unknown profile 'ps_4_0'"),
+        ("profiles", r'^default = "ps_3_0".*\n', "", "default", "missing"),
+        ("profiles", r'^default = "ps_3_0"', 'defualt = "ps_3_0"', "defualt", "unknown key"),
+        ("costs", r"^vectorise = false.*\n", "", "[ps_2_0.rules].vectorise", "missing"),
         ("costs", r"^mad = 1", "mad = -1", "[ps_2_0.ops].mad", "must not be negative"),
         ("costs", r"^mad = 1", "mad = 1.5", "[ps_2_0.ops].mad", "expected a non-negative integer"),
         ("costs", r"^mad = 1", "mad = 1\nmadd = 1", "[ps_2_0.ops].madd", "unknown op"),
@@ -98,3 +129,33 @@ def test_toml_syntax_errors_are_reported_with_the_file(tmp_path):
 def test_an_op_added_to_the_table_must_get_costs():
     with pytest.raises(ProfileDataError, match="no cost for: fancy_new_op"):
         load_profiles(known_ops=[*OPS, "fancy_new_op"])
+
+
+def _profile_name_uses(tree: ast.AST, known: set[str]):
+    """(line, what) for each literal collection of two or more profile names, and for each
+    comparison with a profile name, in ``tree``."""
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Tuple, ast.List, ast.Set, ast.Dict)):
+            items = node.keys if isinstance(node, ast.Dict) else node.elts
+            named = [i.value for i in items if isinstance(i, ast.Constant) and i.value in known]
+            if len(named) >= 2:
+                yield node.lineno, f"a collection of profile names {named}"
+        elif isinstance(node, ast.Compare):
+            for side in (node.left, *node.comparators):
+                if isinstance(side, ast.Constant) and side.value in known:
+                    yield node.lineno, f"a comparison with {side.value!r}"
+
+
+def test_no_stage_spells_out_profile_names_or_tests_one():
+    """Profile facts are asked of the Profile: no module lists the profiles or compares with a
+    profile's name (the measurement tools name the profile each configuration is built for)."""
+    package = Path(profiles.__file__).resolve().parents[1]
+    known = set(profiles.names())
+    found = []
+    for path in sorted(package.rglob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        uses = list(_profile_name_uses(tree, known))
+        if path.parent.name == "tools":
+            uses = [(line, what) for line, what in uses if what.startswith("a collection")]
+        found += [f"{path.relative_to(package.parent)}:{line}: {what}" for line, what in uses]
+    assert not found, "\n".join(found)

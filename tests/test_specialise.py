@@ -1,5 +1,5 @@
 """``smcheck budget --scene``: a scene's shader counted generically and specialised on the
-scene's uniforms (budget.check_scene, render_scene_text / render_scene_json, cmd_budget_scene)."""
+scene's uniforms (budget.check_scene; report.format_scene_text / format_scene_json, report.cmd_budget_scene)."""
 
 from __future__ import annotations
 
@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from smcheck.d3d9.budget import ROWS, check_scene, cmd_budget_scene, render_scene_json, render_scene_text
-from smcheck.d3d9.scene_budget import scene_defines
+from smcheck.d3d9.budget import check_scene
+from smcheck.d3d9.report import ROWS, cmd_budget_scene, format_scene_json, format_scene_text
 
 # A ps_3_0 shader with a uniform feature switch around a loop, and a detail texture whose
 # contribution a uniform scales.
@@ -122,10 +122,7 @@ def test_scene_defines_are_applied_to_both_builds_and_the_command_line_wins(tmp_
     generic, special = check_scene(shipped, defines={"STEPS": "4"})
     default_generic, _ = check_scene(shipped)
     assert generic.counts.texture == special.counts.texture == 4 + 2
-    assert default_generic.counts.texture == 11 + 2
-    from smcheck.scene.schema import load_scene
-
-    assert scene_defines(load_scene(shipped), {"STEPS": "4"}) == {"STEPS": "4"}
+    assert default_generic.counts.texture == 11 + 2  # the scene's STEPS = 11 under -D STEPS=4
 
 
 # ---------------------------------------------------------------- profile choice
@@ -177,7 +174,7 @@ def test_a_shader_error_is_reported_for_both_builds(tmp_path):
 # ---------------------------------------------------------------- reports
 def test_json_contract(tmp_path):
     pairs = [check_scene(write_scene(tmp_path, ALL_OFF))]
-    payload = json.loads(render_scene_json(pairs))
+    payload = json.loads(format_scene_json(pairs))
     (entry,) = payload["results"]
     assert list(entry) == ["file", "profile", "fits", "counts", "specialised", "removed", "limits",
                            "diagnostics", "scene", "specialised_fits", "fixed_uniforms", "specialised_diagnostics"]
@@ -192,14 +189,14 @@ def test_json_contract(tmp_path):
 
 
 def test_json_of_an_unloadable_scene_keeps_the_shape(tmp_path):
-    entry = json.loads(render_scene_json([check_scene(tmp_path / "nope.toml")]))["results"][0]
+    entry = json.loads(format_scene_json([check_scene(tmp_path / "nope.toml")]))["results"][0]
     assert entry["specialised"]["executed_max"] is None and entry["specialised_fits"] is False
     assert entry["diagnostics"][0]["code"] == "E-io"
 
 
 def test_text_report_side_by_side(tmp_path):
     generic, special = pair = check_scene(write_scene(tmp_path, ALL_OFF))
-    text = render_scene_text([pair])
+    text = format_scene_text([pair])
     row = next(line for line in text.splitlines() if line.strip().startswith("texture slots"))
     g, s = generic.counts.texture, special.counts.texture
     assert row.split()[2:5] == [str(g), str(s), f"{s - g:+d}"]
@@ -226,9 +223,9 @@ def test_exit_code_follows_the_specialised_build(tmp_path):
 NO_NUMPY_CHECK = (
     "import sys, io\n"
     ""
-    "from smcheck.d3d9 import budget\n"
-    "text, rc = budget.cmd_budget_scene({path!r}, stderr=io.StringIO())\n"
-    "budget.cmd_budget_scene({path!r}, fmt='json', stderr=io.StringIO())\n"
+    "from smcheck.d3d9 import report\n"
+    "text, rc = report.cmd_budget_scene({path!r}, stderr=io.StringIO())\n"
+    "report.cmd_budget_scene({path!r}, fmt='json', stderr=io.StringIO())\n"
     "assert rc == 0, text\n"
     "assert 'numpy' not in sys.modules, 'numpy imported'\n"
     "assert 'moderngl' not in sys.modules, 'moderngl imported'\n"

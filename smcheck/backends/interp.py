@@ -48,6 +48,7 @@ import numpy as np
 from smcheck.ir import nodes as ir
 from smcheck.diagnostics import SmcheckError
 from smcheck.ir.ops import OPS, TEXTURE_OPS
+from smcheck.backends.limits import GUARD_LIMITS, Limits  # noqa: F401  (part of this module's interface)
 from smcheck.backends.precision import PrecisionMode, precision_mode
 
 TILE_LANES = 16384
@@ -60,25 +61,6 @@ RUNNING, CONTINUED, BROKE, RETURNED = 0, 1, 2, 3
 # RunResult.limit_hit bits
 LIMIT_LOOP = 1
 LIMIT_EXECUTED = 2
-
-
-@dataclass(frozen=True)
-class Limits:
-    """Run-time limits; ``for_profile`` gives a profile's, or a guard so nothing can hang."""
-
-    max_loop_iterations: int
-    max_executed: int
-
-    @classmethod
-    def for_profile(cls, profile: str | None) -> "Limits":
-        """ps_3_0: 255 iterations per loop, 65536 executed instructions; other profiles have no
-        loops once unrolled, so they get a generous guard instead."""
-        if profile == "ps_3_0":
-            return cls(255, 65536)
-        return GUARD_LIMITS
-
-
-GUARD_LIMITS = Limits(max_loop_iterations=65536, max_executed=1 << 22)
 
 
 @dataclass(frozen=True)

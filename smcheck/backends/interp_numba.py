@@ -823,7 +823,7 @@ def _compile(source: str, constants: dict):
 def kernel_source(program: ir.Program, samplers, *, quad: int = 4, derivatives: str = "fine",
                   limits=None) -> str:
     """The generated source for ``program`` (for reading and debugging)."""
-    from smcheck.backends.interp import Limits
+    from smcheck.backends.limits import Limits
 
     limits = limits or Limits.for_profile(program.profile)
     rows = {name: 4 * k for k, name in enumerate(program.inputs)}

@@ -31,7 +31,7 @@ from smcheck.d3d9.cost import count, hardware_counter_items
 from smcheck.diagnostics import SmcheckError, Span
 from smcheck.ir.nodes import Const, Inst, Src, Value
 from smcheck.ir.ops import OPS, TEXTURE_OPS
-from smcheck.d3d9.profiles import get_profile
+from smcheck.d3d9.profiles import Profile, get_profile
 from smcheck.d3d9.regalloc import LiveRange, live_ranges
 from smcheck.d3d9.scene_budget import sampled_names
 
@@ -39,8 +39,6 @@ XYZW = "xyzw"
 # ps_2_0 / ps_2_b source swizzles (M-swz): four fixed patterns and the four replicates
 SM2_SWIZZLES = ((0, 1, 2, 3), (1, 2, 0, 3), (2, 0, 1, 3), (3, 2, 1, 0),
                 (0, 0, 0, 0), (1, 1, 1, 1), (2, 2, 2, 2), (3, 3, 3, 3))
-ARBITRARY_SWIZZLE = {"ps_2_0": False, "ps_2_a": True, "ps_2_b": False, "ps_3_0": True}
-VERSION_LINE = {"ps_2_0": "ps_2_0", "ps_2_a": "ps_2_x", "ps_2_b": "ps_2_x", "ps_3_0": "ps_3_0"}
 SINCOS_CONSTS = ((-1.5500992e-06, -2.1701389e-05, 0.0026041667, 0.00026041668),
                  (-0.020833334, -0.125, 1.0, 0.5))  # D3DSINCOSCONST1 / 2 (SM2 sincos only)
 
@@ -58,7 +56,7 @@ OUTPUT_REG = {"color0": "oC0", "color1": "oC1", "color2": "oC2", "color3": "oC3"
 REP_MAX = 255
 
 
-def emit_asm(program: ir.Program, profile: str) -> str:
+def emit_asm(program: ir.Program, profile: str | Profile) -> str:
     """The assembly listing of ``program`` for ``profile`` (see the module docstring)."""
     return _Emitter(program, profile).run()
 
@@ -162,9 +160,9 @@ def _read_comps(value: Value, facts: _Facts) -> tuple[int, ...]:
 class _Layout:
     """Where every temp lives: Value -> (register, component per value component); Local -> comps."""
 
-    def __init__(self, program: ir.Program, profile: str, facts: _Facts, full_texture_write: bool):
+    def __init__(self, program: ir.Program, profile: Profile, facts: _Facts):
         self.program, self.profile, self.facts = program, profile, facts
-        self.full = full_texture_write
+        self.full = profile.limits.texture_write_full
         self.value_at: dict[Value, tuple[int, dict[int, int]]] = {}
         self.local_at: dict = {}  # Local or (Local, element, chunk) -> (register, comps)
         self.direct_output: dict[Value, str] = {}  # ps_3_0: the producer writes oC#/oDepth itself
@@ -177,7 +175,7 @@ class _Layout:
     # -- planning
     def _plan(self) -> None:
         ranges = {r.owner: r for r in live_ranges(self.program, self.full)}
-        if self.profile == "ps_3_0":
+        if self.profile.cost("output").slots == 0:  # any instruction may write oC# (as cost.py charges)
             self._direct_outputs(ranges)
         self._coalesce_stores(ranges)
         self._coalesce_vecs(ranges)
@@ -269,7 +267,7 @@ class _Layout:
             read = _read_comps(owner, self.facts)
             fixed = producer.op in FIXED_LAYOUT
             clobber = set(range(4)) if (self.full and producer.op in TEXTURE_OPS) else set()
-            if producer.op == "sincos" and self.profile != "ps_3_0":
+            if producer.op == "sincos" and self.profile.shader_model == 2:
                 clobber = {0, 1, 2}  # the SM2 macro overwrites .z and the unwritten of .x/.y
             if producer.op == "nrm":
                 clobber = {0, 1, 2}  # nrm's write mask must be .xyz
@@ -422,15 +420,15 @@ def _num(v: float) -> str:
 
 # ---------------------------------------------------------------- the emitter
 class _Emitter:
-    def __init__(self, program: ir.Program, profile: str):
-        self.program, self.profile = program, profile
+    def __init__(self, program: ir.Program, profile: str | Profile):
         self.prof = get_profile(profile)
-        self.sm3 = profile == "ps_3_0"
+        self.program, self.profile = program, self.prof.name
+        self.sm3 = self.prof.shader_model == 3  # SM3 register files and operand rules
         self.facts = _number(program)
-        self.layout = _Layout(program, profile, self.facts, self.prof.limits.texture_write_full)
-        self.branch_only = _branch_only_compares(program.body) if self.sm3 else set()
+        self.layout = _Layout(program, self.prof, self.facts)
+        self.branch_only = _branch_only_compares(program.body) if self.prof.rules.compare_folds_into_branch else set()
         # the loop counter's load / compare / exit / step that ``rep i#`` does in hardware (cost.py)
-        self.hardware_counted = hardware_counter_items(program.body) if self.sm3 else set()
+        self.hardware_counted = hardware_counter_items(program.body) if self.prof.limits.loops else set()
         self.consts = _Constants(program, self._literal_groups(),
                                  sincos=not self.sm3 and any(i.op == "sincos" for i in ir.instructions(program.body)))
         self.inputs = self._input_registers()
@@ -481,7 +479,7 @@ class _Emitter:
     # -- driver
     def run(self) -> str:
         self.block(self.program.body)
-        head = [VERSION_LINE[self.profile]]
+        head = [self.prof.assembly_version]
         head += [f"// {name} c{base}" + (f"-c{base + self.program.uniforms[name].registers - 1}"
                                          if self.program.uniforms[name].registers > 1 else "")
                  for name, base in self.consts.uniform_base.items()]
@@ -691,7 +689,7 @@ class _Emitter:
 
     @property
     def arbitrary(self) -> bool:
-        return ARBITRARY_SWIZZLE[self.profile]
+        return self.prof.limits.arbitrary_swizzle
 
     def legal_swizzle(self, op: Operand, positions: tuple[int, ...]) -> bool:
         want = {p: op.at(k) for k, p in enumerate(positions)}
@@ -842,7 +840,7 @@ class _Emitter:
             yes, no = (zero, one) if inst.op == "slt" else (one, zero)
             self.componentwise("cmp", (t, yes, no), reg, dst, inst=inst)
             return
-        if self.sm3:
+        if self.prof.has_abs_modifier:
             test = Operand(reg, dst, neg=True, abs=True)
         else:
             self.componentwise("mul", (t, t), reg, dst)

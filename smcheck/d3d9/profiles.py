@@ -1,14 +1,20 @@
-"""Profiles as data: the limits and slot costs of each D3D9 pixel-shader profile.
+"""Profiles as data: every fact smcheck knows about a D3D9 pixel-shader profile.
 
-The numbers live in ``data/profiles.toml`` (limits) and ``data/costs.toml`` (slot costs per IR op);
-this module loads both, checks them and returns frozen :class:`Profile` objects.  The check is
-strict because a typo in a data file would otherwise silently change every budget: an unknown
-key, a wrong type, a negative number, an op of ``smcheck.ir.ops.OPS`` without a cost or a cost for
-an op nobody knows each raise :class:`ProfileDataError` naming the file and the key.
+The facts live in ``data/profiles.toml`` (the profile names, limits, folder, assembly version,
+default precision) and ``data/costs.toml`` (slot costs per IR op, code-generation rules); this
+module loads both, checks them and returns frozen :class:`Profile` objects, which every stage
+asks instead of testing profile names.  The check is strict because a typo in a data file would
+otherwise silently change every budget: a missing or unknown key, a wrong type, a negative
+number, an op of ``smcheck.ir.ops.OPS`` without a cost or a cost for an op nobody knows each raise
+:class:`ProfileDataError` naming the file and the key.
 
+    >>> names()
+    ('ps_2_0', 'ps_2_a', 'ps_2_b', 'ps_3_0')
     >>> p = get_profile("ps_2_0")
     >>> p.limits.arithmetic_slots, p.limits.dependent_read_order, p.cost("lrp").alu
     (64, 3, 2)
+    >>> p.flow_control, p.has_abs_modifier, p.default_precision, get_profile("ps_3_0").flow_control
+    (False, False, 'fp24', True)
     >>> get_profile("ps_3_0").limits.arithmetic_slots is None   # "unlimited"
     True
 """
@@ -32,8 +38,12 @@ DATA_DIR = Path(__file__).resolve().parent / "data"
 PROFILES_FILE = DATA_DIR / "profiles.toml"
 COSTS_FILE = DATA_DIR / "costs.toml"
 
-PROFILE_NAMES = ("ps_2_0", "ps_2_a", "ps_2_b", "ps_3_0")
 UNLIMITED = "unlimited"
+#: The arithmetic modes a profile may run at (smcheck.backends.precision implements each).
+PRECISIONS = ("fp32", "fp24", "fp16", "fp64")
+SHADER_MODELS = (2, 3)
+#: Top-level keys of profiles.toml that are no profile table.
+GLOBAL_KEYS = ("default",)
 
 #: Names the cost model charges for structure rather than for an IR op (see costs.toml).
 PSEUDO_OPS = (
@@ -72,6 +82,7 @@ class Limits:
     texldl: bool
     position_inputs: bool
     texture_write_full: bool
+    arbitrary_swizzle: bool  # any source swizzle (else only .xyzw, .yzxw, .zxyw, .wzyx, replicates)
 
 
 @dataclass(frozen=True)
@@ -93,12 +104,17 @@ class Rules:
 
     abs_modifier: bool
     compare_folds_into_branch: bool
+    vectorise: bool
 
 
 @dataclass(frozen=True)
 class Profile:
     name: str
     description: str
+    folder: str  # shaders under a folder of this name get this profile by default
+    assembly_version: str  # the version line of the assembly listing ('ps_2_x' for ps_2_a/b)
+    shader_model: int  # 2 or 3: the register files and operand rules of the listing
+    default_precision: str  # one of PRECISIONS
     limits: Limits
     costs: Mapping[str, Cost]
     rules: Rules
@@ -108,6 +124,17 @@ class Profile:
     def cost(self, op: str) -> Cost:
         return self.costs[op]
 
+    @property
+    def flow_control(self) -> bool:
+        """If and Loop survive the passes (dynamic flow control); without it everything is
+        unrolled and if-converted into one straight line."""
+        return self.limits.dynamic_flow_control
+
+    @property
+    def has_abs_modifier(self) -> bool:
+        """The free ``_abs`` source modifier exists."""
+        return self.rules.abs_modifier
+
 
 # ---------------------------------------------------------------- public entry points
 @functools.lru_cache(maxsize=None)
@@ -116,12 +143,30 @@ def all_profiles() -> dict[str, Profile]:
     return load_profiles()
 
 
-def get_profile(name: str) -> Profile:
+def names() -> tuple[str, ...]:
+    """The shipped profiles' names in file order.  Reads only profiles.toml (no op table), so
+    argument parsers and the scene loader can ask for them cheaply."""
+    return _names_in(_shipped_limit_data(), PROFILES_FILE)
+
+
+def default_profile() -> str:
+    """The profile of a shader that no option, comment, scene or folder assigns one."""
+    return _default_in(_shipped_limit_data(), PROFILES_FILE)
+
+
+def get_profile(name: str | Profile) -> Profile:
+    """The shipped profile called ``name`` (a Profile is returned as is); an unknown name is a
+    diagnostic (E-profile)."""
+    if isinstance(name, Profile):
+        return name
     try:
         return all_profiles()[name]
     except KeyError:
-        known = ", ".join(PROFILE_NAMES)
-        raise SmcheckError.at(None, f"unknown profile '{name}' (known: {known})", code="E-profile") from None
+        raise SmcheckError.at(None, unknown_profile_message(name), code="E-profile") from None
+
+
+def unknown_profile_message(name: str) -> str:
+    return f"unknown profile '{name}' (known: {', '.join(names())})"
 
 
 def load_profiles(
@@ -137,14 +182,16 @@ def load_profiles(
     ops = frozenset(known_ops) | frozenset(PSEUDO_OPS)
     limit_data = _read_toml(profiles_file)
     cost_data = _read_toml(costs_file)
+    profile_names = _names_in(limit_data, profiles_file)
+    _default_in(limit_data, profiles_file)
     per_component = _per_component(cost_data, costs_file, ops)
-    _expect_same_profiles(limit_data, profiles_file)
-    _expect_same_profiles({k: v for k, v in cost_data.items() if k != "per_component"}, costs_file)
+    _expect_same_profiles({k: v for k, v in cost_data.items() if k != "per_component"}, costs_file, profile_names)
     profiles = {}
-    for name in PROFILE_NAMES:
-        description, limits = _limits(limit_data[name], profiles_file, name)
-        counts, rules, costs = _costs(cost_data, costs_file, name, ops)
-        profiles[name] = Profile(name, description, limits, costs, rules, counts, per_component)
+    for name in profile_names:
+        facts, limits = _limits(limit_data[name], profiles_file, name)
+        counts, rules, costs = _costs(cost_data, costs_file, name, ops, profile_names)
+        profiles[name] = Profile(name, **facts, limits=limits, costs=costs, rules=rules, counts=counts,
+                                 per_component=per_component)
     return profiles
 
 
@@ -159,29 +206,74 @@ def _read_toml(path: Path | str) -> dict[str, Any]:
         raise ProfileDataError(path, "(syntax)", str(exc)) from None
 
 
-def _expect_same_profiles(data: Mapping[str, Any], path: Path | str) -> None:
+@functools.lru_cache(maxsize=None)
+def _shipped_limit_data() -> dict[str, Any]:
+    return _read_toml(PROFILES_FILE)
+
+
+def _names_in(limit_data: Mapping[str, Any], path: Path | str) -> tuple[str, ...]:
+    """The profile tables of profiles.toml, in order (every other top-level key is in GLOBAL_KEYS)."""
+    for key, value in limit_data.items():
+        if key not in GLOBAL_KEYS and not isinstance(value, dict):
+            raise ProfileDataError(path, key, f"unknown key (expected a [profile] table or one of: {', '.join(GLOBAL_KEYS)})")
+    found = tuple(key for key, value in limit_data.items() if isinstance(value, dict))
+    if not found:
+        raise ProfileDataError(path, "(file)", "no profile tables")
+    return found
+
+
+def _default_in(limit_data: Mapping[str, Any], path: Path | str) -> str:
+    default = limit_data.get("default")
+    if default is None:
+        raise ProfileDataError(path, "default", "missing")
+    known = _names_in(limit_data, path)
+    if default not in known:
+        raise ProfileDataError(path, "default", f"unknown profile {default!r} (known: {', '.join(known)})")
+    return default
+
+
+def _expect_same_profiles(data: Mapping[str, Any], path: Path | str, profile_names: tuple[str, ...]) -> None:
     for name in data:
-        if name not in PROFILE_NAMES:
-            raise ProfileDataError(path, f"[{name}]", f"unknown profile (known: {', '.join(PROFILE_NAMES)})")
-    for name in PROFILE_NAMES:
+        if name not in profile_names:
+            raise ProfileDataError(path, f"[{name}]", f"unknown profile (known: {', '.join(profile_names)})")
+    for name in profile_names:
         if not isinstance(data.get(name), dict):
             raise ProfileDataError(path, f"[{name}]", "missing profile table")
 
 
-def _limits(table: Mapping[str, Any], path: Path | str, profile: str) -> tuple[str, Limits]:
+#: Keys of a profiles.toml table that are no limit: the allowed values (None = any non-empty string).
+PROFILE_FACTS: dict[str, tuple | None] = {
+    "description": None,
+    "folder": None,
+    "assembly_version": None,
+    "shader_model": SHADER_MODELS,
+    "default_precision": PRECISIONS,
+}
+
+
+def _fact_problem(value: Any, allowed: tuple | None) -> str | None:
+    if allowed is None:
+        return None if isinstance(value, str) and value else f"expected a non-empty string, got {value!r}"
+    if isinstance(value, bool) or value not in allowed:
+        return f"expected one of {', '.join(map(str, allowed))}, got {value!r}"
+    return None
+
+
+def _limits(table: Mapping[str, Any], path: Path | str, profile: str) -> tuple[dict[str, Any], Limits]:
+    """``(facts, limits)`` of one profiles.toml table: the non-limit keys by name, and the limits."""
     fields = {f.name: f.type for f in dataclasses.fields(Limits)}
-    allowed = set(fields) | {"description"}
-    _reject_unknown_keys(table, allowed, path, f"[{profile}]")
-    description = table.get("description", "")
-    if not isinstance(description, str):
-        raise ProfileDataError(path, f"[{profile}].description", "expected a string")
-    values = {}
-    for key, type_name in fields.items():
-        where = f"[{profile}].{key}"
+    _reject_unknown_keys(table, set(fields) | set(PROFILE_FACTS), path, f"[{profile}]")
+    for key in [*PROFILE_FACTS, *fields]:
         if key not in table:
-            raise ProfileDataError(path, where, "missing")
-        values[key] = _limit_value(table[key], str(type_name), path, where)
-    return description, Limits(**values)
+            raise ProfileDataError(path, f"[{profile}].{key}", "missing")
+    facts = {}
+    for key, allowed in PROFILE_FACTS.items():
+        problem = _fact_problem(table[key], allowed)
+        if problem:
+            raise ProfileDataError(path, f"[{profile}].{key}", problem)
+        facts[key] = table[key]
+    values = {key: _limit_value(table[key], str(type_name), path, f"[{profile}].{key}") for key, type_name in fields.items()}
+    return facts, Limits(**values)
 
 
 def _limit_value(value: Any, type_name: str, path: Path | str, where: str) -> Any:
@@ -210,9 +302,9 @@ def _per_component(data: Mapping[str, Any], path: Path | str, ops: frozenset[str
 
 
 def _costs(
-    data: Mapping[str, Any], path: Path | str, profile: str, ops: frozenset[str]
+    data: Mapping[str, Any], path: Path | str, profile: str, ops: frozenset[str], profile_names: tuple[str, ...]
 ) -> tuple[str, Rules, dict[str, Cost]]:
-    chain = _base_chain(data, path, profile)
+    chain = _base_chain(data, path, profile, profile_names)
     counts, rules, costs = "", {}, {}
     for name in reversed(chain):  # the base first, then each override
         table = data[name]
@@ -231,18 +323,18 @@ def _costs(
     missing = sorted(ops - set(costs))
     if missing:
         raise ProfileDataError(path, f"[{profile}.ops]", f"no cost for: {', '.join(missing)}")
-    for rule in ("abs_modifier", "compare_folds_into_branch"):
+    for rule in (f.name for f in dataclasses.fields(Rules)):
         if rule not in rules:
             raise ProfileDataError(path, f"[{profile}.rules].{rule}", "missing")
     return counts, Rules(**rules), costs
 
 
-def _base_chain(data: Mapping[str, Any], path: Path | str, profile: str) -> list[str]:
+def _base_chain(data: Mapping[str, Any], path: Path | str, profile: str, profile_names: tuple[str, ...]) -> list[str]:
     """``profile`` followed by the profiles it inherits from, nearest first."""
     chain = [profile]
     while "base" in data[chain[-1]]:
         base = data[chain[-1]]["base"]
-        if base not in PROFILE_NAMES:
+        if base not in profile_names:
             raise ProfileDataError(path, f"[{chain[-1]}].base", f"unknown profile {base!r}")
         if base in chain:
             raise ProfileDataError(path, f"[{chain[-1]}].base", "profiles inherit from each other in a cycle")

@@ -4,12 +4,13 @@
 ``[defines]`` applied, since macros are compile-time anyway) and specialised (every uniform the
 scene gives a value becomes a constant, so ``passes/specialise.py``, folding and DCE delete what
 the scene cannot reach).  This module holds the scene-side helpers of that comparison; the budget
-side lives in :mod:`smcheck.d3d9.budget` (``check_scene``).
+side lives in :mod:`smcheck.d3d9.budget` (``check_scene``), the driver's side (a scene's
+``[defines]`` under the command line's ``-D``) in ``pipeline.compile_shader``.
 
-* :func:`scene_constants` - the ``constants`` for ``compile_program``: the scene's uniforms, by name.
-* :func:`scene_defines` - the scene's ``[defines]`` with the command line's ``-D`` on top.
+* :func:`scene_constants` - the ``constants`` for ``compile_shader``: the scene's uniforms, by name.
 * :func:`removed_by_specialisation` - the texture reads, samplers, loops, branches and source
   lines present in the generic program but not in the specialised one.
+* :func:`sampled_names` - the samplers a compiled program still reads.
 
     >>> from smcheck.frontend.load import compile_source
     >>> from smcheck.pipeline import compile_program
@@ -42,20 +43,6 @@ def scene_constants(scene) -> dict[str, Any]:
     by the scene loader.
     """
     return dict(scene.uniforms)
-
-
-def scene_defines(scene, cli_defines: Mapping[str, str] | None = None) -> dict[str, str]:
-    """The scene's ``[defines]``, overridden by ``-D`` from the command line."""
-    return {**scene.defines, **(cli_defines or {})}
-
-
-def format_value(value: Any) -> str:
-    """A uniform value as the report shows it: ``0.05``, ``true``, ``(1, 0.96, 0.9)``."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (tuple, list)):
-        return "(" + ", ".join(format_value(v) for v in value) + ")"
-    return f"{value:g}" if isinstance(value, float) else str(value)
 
 
 # ---------------------------------------------------------------- what went away

@@ -7,7 +7,7 @@ source widths follow the op table; inputs / uniforms / samplers / locals / outpu
 Program's tables; Break / Continue only inside loops; no control flow where the profile has none.
 
     >>> from smcheck.ir import nodes as ir
-    >>> check_program(ir.Program(ir.Block()), after="lower")
+    >>> verify_program(ir.Program(ir.Block()), after="lower")
 """
 
 from __future__ import annotations
@@ -21,7 +21,8 @@ class IRError(Exception):
     """An internal error: a stage produced malformed IR (a bug in smcheck, not in the shader)."""
 
 
-def check_program(program: ir.Program, *, after: str = "?", flow_control: bool = True) -> None:
+def verify_program(program: ir.Program, *, after: str = "?", flow_control: bool = True) -> None:
+    """Raise IRError naming ``after`` (the stage that ran last) if ``program`` is malformed."""
     checker = _Checker(program, after, flow_control)
     checker.block(program.body, set(), in_loop=False)
 

@@ -2,23 +2,24 @@
 
 :func:`run_scene` chains the stages the same way for every caller:
 
-1. the front end on the scene's shader (scene ``[defines]``, then the caller's defines on top);
-2. ``scene.validate_against_shader`` with the shader's declared uniforms, varyings and samplers
-   (errors stop the run as located diagnostics; warnings are kept in :attr:`SceneRun.warnings`);
-3. the profile: ``budget.select_scene_profile`` (the caller's, else the scene's ``profile``, else
-   the comment, folder, ps_3_0 rules);
-4. ``compile.compile_program`` for that profile.  By default without specialisation, i.e. the
-   very program ``smcheck budget`` counts (in ps_2_0 mode the unrolled, if-converted fallback);
-   with ``specialise=True`` the scene's uniforms become constants first
-   (``specialise.scene_constants``), the program ``smcheck budget --scene`` counts in its
+1. ``pipeline.compile_shader`` on the scene: the front end on its shader (scene ``[defines]``,
+   then the caller's defines on top), the profile (the caller's, else the scene's ``profile``,
+   else the comment, folder, default rules), the precision (the caller's, else the profile's
+   ``default_precision``: fp32 for ps_3_0, fp24 for ps_2_x; ``_pp`` results fp16 in both) and the
+   profile's passes.  By default without specialisation, i.e. the very program ``smcheck
+   budget`` counts (in ps_2_0 mode the unrolled, if-converted fallback); with
+   ``specialise=True`` the scene's uniforms become constants first
+   (``scene_budget.scene_constants``), the program ``smcheck budget --scene`` counts in its
    "specialised" column, so folding and DCE drop what the scene cannot reach;
-5. the precision (ps_3_0: fp32, other profiles: fp24; ``_pp`` results fp16 in both);
-6. textures from ``textures.texture_chain`` for the samplers the compiled program still reads
+2. the scene checked against the shader's declared uniforms, varyings and samplers
+   (``scene.validate_against_shader``, done by the driver): errors stop the run as located
+   diagnostics, warnings are kept in :attr:`SceneRun.warnings`;
+3. textures from ``textures.texture_chain`` for the samplers the compiled program still reads
    (a sampler that specialisation made dead is never generated), with only the mip levels its
    fetches can reach when a literal LOD bounds them (:func:`mip_levels_needed`), else every
    level (``SceneSkip(lazy_levels=True)`` builds them on first use instead); per-pixel inputs from
    ``raster.rasterize`` (only quads with a covered pixel), uniforms in the interpreter's layout;
-7. ``interp.run``, and the per-lane results scattered to images in the ``.npy`` convention
+4. ``interp.run``, and the per-lane results scattered to images in the ``.npy`` convention
    (float32, row 0 at the top, NaN where the quad does not cover or the shader discarded).
 
 Every saving can be switched off for measurement with ``skip=SceneSkip(...)``
@@ -40,17 +41,15 @@ from typing import Mapping
 import numpy as np
 
 from smcheck.ir import nodes as ir
-from smcheck.diagnostics import Diagnostic, DiagnosticSink, SmcheckError
-from smcheck.frontend.load import shader_interface
+from smcheck.diagnostics import Diagnostic, SmcheckError
+from smcheck.pipeline import Compiled, compile_shader
 from smcheck.scene.schema import Scene
 from smcheck.d3d9.scene_budget import sampled_names  # noqa: F401  (part of this module's interface: bench, stress)
 
-PRECISIONS = ("fp32", "fp24", "fp16", "fp64")
 # How the reference driver (Mesa llvmpipe) differentiates, measured in docs/equivalence.md:
 # dFdx / dFdy are fine (per row / column), implicit texture LOD is coarse with a fast log2.
 DERIVATIVES = "fine"
 LOD_MODEL = "llvmpipe"
-DEFAULT_PRECISION = {"ps_2_0": "fp24", "ps_2_a": "fp24", "ps_2_b": "fp24", "ps_3_0": "fp32"}
 
 
 @dataclass
@@ -120,42 +119,22 @@ class SceneSkip:
         return interp.Skip(uncovered=self.uncovered, compact=self.compact, early_exit=self.early_exit)
 
 
-# ---------------------------------------------------------------- the shader's interface
-def compile_scene_shader(scene: Scene, *, profile: str | None = None, shader_override: str | Path | None = None,
-                         defines: Mapping[str, str] | None = None, specialise: bool = False):
-    """Front end, scene checks and compilation: ``(scene, program, profile, reason, warnings, sources)``.
-
-    ``shader_override`` replaces the scene's shader file (its interface is checked the same way).
-    ``specialise`` compiles with the scene's uniform values as constants (docs/specialisation.md).
-    Raises :class:`SmcheckError` with every located error.
-    """
-    from smcheck.d3d9.budget import select_scene_profile, unknown_profile_in_comment
-    from smcheck.pipeline import compile_program
-    from smcheck.frontend.load import load_shader
-    from smcheck.d3d9.profiles import PROFILE_NAMES
-    from smcheck.scene.schema import validate_against_shader
-
-    if shader_override is not None:
-        scene = replace(scene, shader_path=Path(shader_override))
-    frontend = load_shader(scene.shader_path, {**scene.defines, **(defines or {})})
-    if not frontend.ok:
-        raise SmcheckError(frontend.sink.items or [Diagnostic("error", None, f"{scene.shader_path}: cannot compile")])
-    sink = DiagnosticSink()
-    sink.extend(frontend.sink.items)  # front-end warnings
-    sink.extend(validate_against_shader(scene, *shader_interface(frontend.unit)))
-    if sink.has_errors:
-        raise SmcheckError(sink.items)
-    text = frontend.sources.get(frontend.filename, "")
-    name, reason = select_scene_profile(scene, text, profile)
-    if name not in PROFILE_NAMES:
-        raise SmcheckError([unknown_profile_in_comment(frontend.filename, text, name)])
+# ---------------------------------------------------------------- the shader
+def compile_for_scene(scene: Scene, *, profile: str | None = None, defines: Mapping[str, str] | None = None,
+                      specialise: bool = False, precision: str | None = None) -> Compiled:
+    """``pipeline.compile_shader`` on ``scene``, refusing a scene that does not fit the shader's
+    interface (the run binds its uniforms, varyings and textures).  ``specialise`` compiles
+    with the scene's uniform values as constants (docs/specialisation.md).  Raises
+    :class:`SmcheckError` with every located error."""
     constants = None
     if specialise:
         from smcheck.d3d9.scene_budget import scene_constants
 
         constants = scene_constants(scene)
-    program = compile_program(frontend, name, constants=constants)
-    return scene, program, name, reason, [d for d in sink.items if d.severity != "error"], dict(frontend.sources)
+    compiled = compile_shader(scene, profile, defines=defines, constants=constants, precision=precision)
+    if any(d.severity == "error" for d in compiled.scene_diagnostics):
+        raise SmcheckError([*compiled.frontend.sink.items, *compiled.scene_diagnostics])
+    return compiled
 
 
 # ---------------------------------------------------------------- inputs for the interpreter
@@ -285,14 +264,13 @@ def run_scene(scene: Scene, *, profile: str | None = None, precision: str | None
     from smcheck.scene.raster import rasterize
     from smcheck.scene.textures import texture_chain
 
-    if precision is not None and precision not in PRECISIONS:
-        raise SmcheckError.at(None, f"unknown precision '{precision}' (known: {', '.join(PRECISIONS)})", "E-usage")
     skip = skip or SceneSkip()
     clock = _Clock()
-    scene, program, name, reason, warnings, sources = compile_scene_shader(
-        scene, profile=profile, shader_override=shader_override, defines=defines, specialise=specialise)
+    if shader_override is not None:
+        scene = replace(scene, shader_path=Path(shader_override))
+    compiled = compile_for_scene(scene, profile=profile, defines=defines, specialise=specialise, precision=precision)
+    program, mode = compiled.program, compiled.precision
     clock.lap("compile")
-    mode = precision or DEFAULT_PRECISION[name]
     lanes = rasterize(scene) if skip.uncovered else rasterize_every_quad(scene)
     clock.lap("raster")
     names = sampled_names(program) if skip.unread_textures else set(scene.textures)
@@ -306,7 +284,7 @@ def run_scene(scene: Scene, *, profile: str | None = None, precision: str | None
                             samplers, precision=mode, covered=lanes.covered, derivatives=DERIVATIVES,
                             skip=skip.interpreter_skip(), backend=backend)
     clock.lap("interpret")
-    run = _images(result, lanes, scene, name, reason, mode, program, warnings, sources, clock.laps["interpret"])
+    run = _images(result, lanes, compiled, clock.laps["interpret"])
     run.specialised = specialise
     run.textures_built = {n: _levels_built(t) for n, t in samplers.items()}
     run.lanes_run = lanes.count
@@ -361,7 +339,7 @@ def rasterize_every_quad(scene: Scene):
     )
 
 
-def _images(result, lanes, scene, profile, reason, mode, program, warnings, sources, seconds) -> SceneRun:
+def _images(result, lanes, compiled: Compiled, seconds: float) -> SceneRun:
     shown = lanes.covered & ~result.discarded
     colors = {target: lanes.to_image(_rgba(values, shown)) for target, values in sorted(result.colors.items())}
     color = colors["color0"] if "color0" in colors else lanes.to_image(_rgba(None, shown, lanes.count))
@@ -378,12 +356,12 @@ def _images(result, lanes, scene, profile, reason, mode, program, warnings, sour
         limit_hit=lanes.to_image(result.limit_hit, fill=0).astype(np.uint8),
         covered=lanes.coverage_image(),
         discarded=lanes.to_image(result.discarded, fill=0).astype(bool),
-        profile=profile,
-        profile_reason=reason,
-        precision=mode,
-        program=program,
-        warnings=warnings,
-        sources=sources,
+        profile=compiled.profile.name,
+        profile_reason=compiled.profile_reason,
+        precision=compiled.precision,
+        program=compiled.program,
+        warnings=compiled.warnings,
+        sources=dict(compiled.sources),
         seconds=seconds,
         colors=colors,
         depth_output=written,

@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
+from smcheck.d3d9.profiles import names as profile_names
 from smcheck.diagnostics import Diagnostic, DiagnosticSink, SmcheckError, Span
 from smcheck.scene.images import MAX_SIDE, is_power_of_two
 
@@ -29,7 +30,7 @@ try:  # Python >= 3.11
 except ModuleNotFoundError:  # pragma: no cover - Python 3.10
     import tomli as tomllib  # type: ignore[no-redef]
 
-PROFILES = ("ps_2_0", "ps_2_a", "ps_2_b", "ps_3_0")
+PROFILES = profile_names()  # d3d9/data/profiles.toml
 FILTERS = ("nearest", "linear", "trilinear")
 WRAPS = ("repeat", "clamp", "mirror")
 # Built-in per-pixel attributes a [varyings] entry can name, with their GLSL types (raster.py).

@@ -185,7 +185,7 @@ def run_reference(base, surface: Surface, steps: int, lod_rule: str = "explicit"
 
     from smcheck.backends import interp
     from smcheck.scene.raster import rasterize
-    from smcheck.scene.run import (DERIVATIVES, compile_scene_shader, program_inputs, sampled_names, scene_textures,
+    from smcheck.scene.run import (DERIVATIVES, compile_for_scene, program_inputs, sampled_names, scene_textures,
                            uniform_registers)
 
     if not REFERENCE_SHADER.is_file():
@@ -196,7 +196,7 @@ def run_reference(base, surface: Surface, steps: int, lod_rule: str = "explicit"
     if lod_rule == "implicit":
         defines["REF_IMPLICIT_LOD"] = "1"
     scene = technique_scene(base, REFERENCE_SHADER, "ps_3_0", defines, {})
-    scene, program, *_ = compile_scene_shader(scene)
+    program = compile_for_scene(scene, precision="fp64").program
     lanes = rasterize(scene)
     start = time.perf_counter()
     with np.errstate(all="ignore"):
@@ -502,7 +502,7 @@ def _md_table(headings: list[str], rows: list[list[str]]) -> str:
 
 def to_json(report: dict) -> str:
     """JSON text; infinities (identical images) and NaN become null."""
-    from smcheck.cli import finite_or_null
+    from smcheck.output import finite_or_null
 
     return json.dumps(finite_or_null(report), indent=2)
 
@@ -611,7 +611,7 @@ def main_bench(args: argparse.Namespace) -> int:
     for surface, ref in report["references"].items():
         seconds = ", ".join(f"{rule} LOD {s:.2f} s" for rule, s in ref["seconds"].items())
         print(f"reference {surface}: {ref['steps']} + 16 binary steps, fp64 interpreter: {seconds}")
-    from smcheck.cli import replace_files, text_writer  # temp file + rename: a failed write keeps the old file
+    from smcheck.output import replace_files, text_writer  # temp file + rename: a failed write keeps the old file
 
     if args.json:
         replace_files([(Path(args.json), text_writer(to_json(report) + "\n"))])

@@ -221,7 +221,7 @@ def load_targets(shaders: Sequence[str] | None = None, plain_parallax: bool = Tr
     ``plain_parallax`` adds the comparison variant: the offset-limited shader with Welsh's
     limit removed (``offset * V.xy / V.z``), the classic parallax of Kaneko et al.
     """
-    from smcheck.scene.run import compile_scene_shader, sampled_names, scene_textures
+    from smcheck.scene.run import compile_for_scene, sampled_names, scene_textures
     from smcheck.scene.schema import load_scene
 
     targets = []
@@ -230,7 +230,8 @@ def load_targets(shaders: Sequence[str] | None = None, plain_parallax: bool = Tr
         name = f"{scene.shader_path.parent.name}/{scene.shader_path.stem}"  # 'ps20/normal_map'
         if shaders and not any(s in name for s in shaders):
             continue
-        scene, program, profile, _, _, _ = compile_scene_shader(scene)
+        compiled = compile_for_scene(scene)
+        program, profile = compiled.program, compiled.profile.name
         textures = scene_textures(scene, sampled_names(program))
         targets.append(Target(name, technique_of(name), True, scene, program, profile, textures))
         if plain_parallax and targets[-1].technique == "offset_limit":
@@ -239,17 +240,15 @@ def load_targets(shaders: Sequence[str] | None = None, plain_parallax: bool = Tr
 
 
 def _plain_parallax(welsh: Target) -> Target:
-    from smcheck.pipeline import compile_program
     from smcheck.diagnostics import SmcheckError
-    from smcheck.frontend.load import compile_source
+    from smcheck.pipeline import Source, compile_shader
 
     text = welsh.scene.shader_path.read_text(encoding="utf-8")
     limited = "vec2 uv = texCoord + offset * V.xy;"
     if limited not in text:
         raise SmcheckError.at(None, f"{welsh.scene.shader_path}: cannot derive plain parallax (no '{limited}')")
-    frontend = compile_source(text.replace(limited, "vec2 uv = texCoord + offset * V.xy / V.z;"),
-                              "plain_parallax.frag")
-    program = compile_program(frontend, welsh.profile)
+    plain = Source(text.replace(limited, "vec2 uv = texCoord + offset * V.xy / V.z;"), "plain_parallax.frag")
+    program = compile_shader(plain, welsh.profile).program
     return replace(welsh, name="variant/plain_parallax", technique="plain_parallax", shipped=False,
                    program=program)
 
@@ -934,7 +933,7 @@ def main(args) -> int:
         if to_stdout:
             print(text)
         else:
-            from smcheck.cli import replace_files, text_writer  # temp file + rename: a failed write keeps the old file
+            from smcheck.output import replace_files, text_writer  # temp file + rename: a failed write keeps the old file
 
             replace_files([(Path(args.json), text_writer(text + "\n"))])
     if not to_stdout:

@@ -4,11 +4,16 @@ Every pass is ``run(program, ctx) -> bool`` (True if it changed anything) and is
 (tests/test_passes.py); :func:`run_pipeline` can check the IR after every pass and names the pass
 that broke it.  The pipelines (docs/ir.md explains the order):
 
-* ps_2_0 / ps_2_a / ps_2_b: specialise, cleanup*, unroll, cleanup*, ifconvert, cleanup*,
-  dotrows, selects, powsplit, madfuse, modifiers, cleanup*, schedule.  No If or Loop survives.
-* ps_3_0: the same without schedule, but unroll only takes the loops that index a local array (no
-  relative addressing of temps); ifconvert only flattens Ifs free of loops and breaks, the _abs
-  source modifier is used, and vectorise packs narrow instructions into vec4 ones (then cleanup*).
+* without flow control (ps_2_0 / ps_2_a / ps_2_b): specialise, cleanup*, unroll, cleanup*,
+  ifconvert, cleanup*, dotrows, selects, powsplit, madfuse, modifiers, cleanup*, schedule.  No If
+  or Loop survives.
+* with flow control (ps_3_0): the same without schedule, but unroll only takes the loops that
+  index a local array (no relative addressing of temps); ifconvert only flattens Ifs free of loops
+  and breaks, the _abs source modifier is used where the profile has it, and where the profile's
+  ``vectorise`` rule says so, vectorise packs narrow instructions into vec4 ones (then cleanup*).
+
+What a profile has (flow control, the _abs modifier, vectorising) is read from its
+:class:`~smcheck.d3d9.profiles.Profile`, never from its name.
 
 ``cleanup*`` = mem2reg, fold, copyprop, cse, dce repeated until nothing changes.  Every pass
 reports truthfully whether it changed the IR; :func:`run_pipeline` relies on that to skip a pass
@@ -19,38 +24,47 @@ from __future__ import annotations
 
 from typing import Callable
 
+from smcheck.d3d9.profiles import Profile, get_profile, names
 from smcheck.ir import nodes as ir
 from smcheck.ir.passes import (copyprop, cse, dce, dotrows, fold, ifconvert, madfuse, mem2reg, modifiers, powsplit, schedule,
                selects, specialise, unroll, vectorise)
 from smcheck.ir.passes.util import PassContext
 
 Pass = Callable[[ir.Program, PassContext], bool]
-FLOW_CONTROL_PROFILES = {"ps_3_0"}
-ABS_MODIFIER_PROFILES = {"ps_3_0"}
-PROFILES = ("ps_2_0", "ps_2_a", "ps_2_b", "ps_3_0")
 
 CLEANUP = (mem2reg, fold, copyprop, cse, dce)
 
 
-def context_for(profile: str, constants: dict | None = None, sink=None) -> PassContext:
-    ctx = PassContext(profile, profile in FLOW_CONTROL_PROFILES, profile in ABS_MODIFIER_PROFILES,
-                      dict(constants or {}))
+def context_for(profile: str | Profile, constants: dict | None = None, sink=None, *,
+                precision: str | None = None) -> PassContext:
+    """The context the passes see for ``profile`` (a name or a Profile), specialised on
+    ``constants``, for a program that will run at ``precision`` (None: the profile's default;
+    folding rounds to it)."""
+    facts = _profile(profile)
+    ctx = PassContext(facts.name, facts.flow_control, facts.has_abs_modifier, dict(constants or {}),
+                      vectorise=facts.rules.vectorise, precision=precision or facts.default_precision)
     if sink is not None:
         ctx.sink = sink
     return ctx
 
 
-def pipeline_for(profile: str) -> list:
-    """The stages for ``profile``: pass modules, or tuples of modules run to a fixed point."""
-    if profile not in PROFILES:
-        raise ValueError(f"unknown profile {profile!r}")
-    stages: list = [specialise, CLEANUP, unroll, CLEANUP]  # ps_3_0: only loops that index arrays
+def pipeline_for(profile: str | Profile) -> list:
+    """The stages for ``profile`` (a name or a Profile): pass modules, or tuples of modules run to a
+    fixed point."""
+    facts = _profile(profile)
+    stages: list = [specialise, CLEANUP, unroll, CLEANUP]  # with flow control: only loops that index arrays
     stages += [ifconvert, CLEANUP, dotrows, selects, powsplit, madfuse, modifiers, CLEANUP]
-    if profile == "ps_3_0":
-        stages += [vectorise, CLEANUP]  # ps_2_0's swizzle limits keep fxc's code scalar there
-    if profile not in FLOW_CONTROL_PROFILES:
+    if facts.rules.vectorise:
+        stages += [vectorise, CLEANUP]
+    if not facts.flow_control:
         stages.append(schedule)  # last: the order registers are counted in
     return stages
+
+
+def _profile(profile: str | Profile) -> Profile:
+    if isinstance(profile, str) and profile not in names():
+        raise ValueError(f"unknown profile {profile!r}")  # callers pass checked names: a bug
+    return get_profile(profile)
 
 
 def run_pipeline(program: ir.Program, ctx: PassContext, *, check: bool = False, max_rounds: int = 12,
@@ -63,7 +77,7 @@ def run_pipeline(program: ir.Program, ctx: PassContext, *, check: bool = False, 
     passes after the last change, and a cleanup after a pass that did nothing costs nothing.
     ``rerun_unchanged`` runs every pass every time anyway (tests check the skipping changes nothing).
     """
-    from smcheck.ir.verify import check_program
+    from smcheck.ir.verify import verify_program
 
     edits = 0  # how many pass runs have changed the program so far
     unchanged_at: dict[str, int] = {}  # pass NAME -> ``edits`` when it last ran and changed nothing
@@ -74,7 +88,7 @@ def run_pipeline(program: ir.Program, ctx: PassContext, *, check: bool = False, 
             return False
         changed = module.run(program, ctx)
         if check:
-            check_program(program, after=module.NAME)
+            verify_program(program, after=module.NAME)
         if changed:
             edits += 1
         else:
@@ -89,5 +103,5 @@ def run_pipeline(program: ir.Program, ctx: PassContext, *, check: bool = False, 
         else:
             apply(stage)
     program.profile = ctx.profile
-    check_program(program, after="pipeline", flow_control=ctx.flow_control)
+    verify_program(program, after="pipeline", flow_control=ctx.flow_control)
     return program

@@ -28,6 +28,8 @@ class PassContext:
     abs_modifier: bool = False  # the free _abs source modifier exists (ps_3_0)
     constants: dict = field(default_factory=dict)
     sink: DiagnosticSink = field(default_factory=DiagnosticSink)
+    vectorise: bool = False  # pack narrow instructions into vec4 ones (the profile's rule; ps_3_0)
+    precision: str | None = None  # the arithmetic the program will run at (None: not known, fold in float64)
 
 
 # ---------------------------------------------------------------- walking

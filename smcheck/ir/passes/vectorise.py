@@ -30,7 +30,7 @@ WINDOW = 48  # how far ahead a partner is looked for
 
 
 def run(program: ir.Program, ctx: PassContext) -> bool:
-    if ctx.profile != "ps_3_0":
+    if not ctx.vectorise:
         return False
     mapping: dict[Value, Src] = {}
     for block in blocks(program.body):

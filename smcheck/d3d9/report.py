@@ -1,0 +1,369 @@
+"""The budget reports of ``smcheck budget``: text and JSON, per shader and per scene.
+
+The ``format_*`` functions turn :class:`~smcheck.d3d9.budget.BudgetResult` values into text and
+compute nothing: :func:`format_text` / :func:`format_json` for shader files,
+:func:`format_scene_text` / :func:`format_scene_json` for ``--scene`` (a generic and a
+specialised result per scene, side by side).  The text has a fixed width, so it never depends on
+the terminal; ``rich`` draws the tables when it is installed.
+
+:func:`cmd_budget_files` and :func:`cmd_budget_scene` are the CLI's entries: they run the checks
+of :mod:`smcheck.d3d9.budget`, print the diagnostics and return the report and the exit code.
+
+    >>> format_value((1.0, 0.5)), format_value(True), format_value(0.05)
+    ('(1, 0.5)', 'true', '0.05')
+
+Nothing here imports numpy.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import io
+import json
+import sys
+from pathlib import Path
+from typing import Any, Mapping, Sequence, TextIO
+
+from smcheck.d3d9 import budget, profiles
+from smcheck.d3d9.budget import BudgetResult, ScenePair
+from smcheck.diagnostics import SmcheckError, Span, format_diagnostic
+
+#: (JSON key, Counts attribute, Limits attribute, label in the text table)
+ROWS = (
+    ("arithmetic", "arithmetic", "arithmetic_slots", "arithmetic slots"),
+    ("texture", "texture", "texture_slots", "texture slots"),
+    ("total", "total", "total_slots", "total slots"),
+    ("temps", "temps", "temps", "temp registers"),
+    ("float_constants", "float_constants", "float_constants", "float constants"),
+    ("inputs", "inputs", "inputs", "inputs"),
+    ("samplers", "samplers", "samplers", "samplers"),
+    ("dependent_order", "dependent_order", "dependent_read_order", "dependent order"),
+    ("executed_max", "executed_max", "executed_max", "executed (worst)"),
+)
+OK_MARK, BAD_MARK = "✓", "✗"
+
+
+def _limits(profile: str) -> profiles.Limits | None:
+    """The limits of ``profile``; None for a name no profile has (from a shader comment)."""
+    return profiles.get_profile(profile).limits if profile in profiles.names() else None
+
+
+# ---------------------------------------------------------------- shader files: JSON
+def format_json(results: Sequence[BudgetResult]) -> str:
+    """``{"results": [...]}``, one object per shader (docs/cost-model.md has the schema)."""
+    return json.dumps({"results": [_result_json(r) for r in results]}, indent=2, ensure_ascii=False)
+
+
+def _result_json(result: BudgetResult) -> dict:
+    limits = _limits(result.profile)
+    counts = {}
+    for key, attr, _, _ in ROWS:
+        value = getattr(result.counts, attr) if result.counts is not None else (None if key == "executed_max" else 0)
+        counts[key] = value
+    return {
+        "file": result.file,
+        "profile": result.profile,
+        "fits": result.fits,
+        "counts": counts,
+        "limits": {key: (getattr(limits, lim) if limits else None) for key, _, lim, _ in ROWS},
+        "diagnostics": [
+            {
+                "severity": d.severity,
+                "line": d.span.line if d.span else None,
+                "column": d.span.column if d.span else None,
+                "code": d.code,
+                "message": d.message,
+            }
+            for d in result.diagnostics
+        ],
+    }
+
+
+# ---------------------------------------------------------------- shader files: text
+def format_text(results: Sequence[BudgetResult], use_rich: bool | None = None) -> str:
+    """The human report: a table per shader, dependent-read chains, costliest lines, verdicts.
+
+    ``use_rich`` None = use ``rich`` tables if it is installed.  The width is fixed, so the text
+    never depends on the terminal.
+    """
+    if use_rich is None:
+        use_rich = importlib.util.find_spec("rich") is not None
+    parts = [_shader_text(r, use_rich) for r in results]
+    parts.append(_summary(results))
+    return "\n\n".join(parts) + "\n"
+
+
+def _shader_text(result: BudgetResult, use_rich: bool) -> str:
+    lines = [f"{result.file}: {result.profile} ({_reason_text(result.profile_reason)})"]
+    if result.counts is not None:
+        table = _table_rows(result)
+        lines.append(_rich_table(table) if use_rich else _plain_table(table))
+        lines += _chain_lines(result)
+        lines += _costly_lines(result)
+    lines.append(_verdict(result))
+    return "\n".join(lines)
+
+
+def _reason_text(reason: str) -> str:
+    return {"option": "from --profile", "comment": "from the smcheck comment", "scene": "from the scene",
+            "default": "default"}.get(
+        reason, f"from the {reason}"
+    )
+
+
+def _table_rows(result: BudgetResult) -> list[tuple[str, str, str, str]]:
+    limits = _limits(result.profile)
+    bad = {v.key for v in result.violations}
+    rows = []
+    for key, attr, lim, label in ROWS:
+        used, limit = getattr(result.counts, attr), getattr(limits, lim)
+        mark = BAD_MARK if key in bad else OK_MARK
+        rows.append((label, "unbounded" if used is None else str(used), "-" if limit is None else str(limit), mark))
+    return rows
+
+
+def _plain_table(rows: list[tuple[str, str, str, str]]) -> str:
+    header = ("count", "used", "limit", "")
+    widths = [max(len(r[i]) for r in [header, *rows]) for i in range(3)]
+    out = []
+    for label, used, limit, mark in [header, *rows]:
+        out.append(f"  {label:<{widths[0]}}  {used:>{widths[1]}}  {limit:>{widths[2]}}  {mark}".rstrip())
+    return "\n".join(out)
+
+
+def _rich_table(rows: list[tuple[str, str, str, str]]) -> str:
+    from rich import box
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(box=box.SIMPLE_HEAD, show_edge=False, pad_edge=False)
+    table.add_column("count")
+    table.add_column("used", justify="right")
+    table.add_column("limit", justify="right")
+    table.add_column("")
+    for row in rows:
+        table.add_row(*row)
+    buffer = io.StringIO()
+    Console(file=buffer, width=100, color_system=None, force_terminal=False, highlight=False).print(table)
+    return "\n".join("  " + line.rstrip() for line in buffer.getvalue().rstrip("\n").splitlines())
+
+
+def _source_line(result: BudgetResult, span_or_key) -> str:
+    file, line = (span_or_key.file, span_or_key.line) if isinstance(span_or_key, Span) else span_or_key
+    text_lines = result.sources.get(file, "").splitlines()
+    text = text_lines[line - 1].strip() if 1 <= line <= len(text_lines) else ""
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _line_ref(span: Span | None) -> str:
+    return f"line {span.line}" if span is not None else "line ?"
+
+
+def _chain_lines(result: BudgetResult, limit: int = 5) -> list[str]:
+    reads = sorted((r for r in result.counts.dependent_reads if r.order > 0), key=lambda r: -r.order)
+    seen, shown = set(), []
+    for read in reads:
+        key = tuple((s.line if s else None) for s in read.chain)
+        if any(k[: len(key)] == key for k in seen):
+            continue  # the same chain, or the start of a longer one already shown
+        seen.add(key)
+        shown.append(read)
+    if not shown:
+        return ["  dependent reads: none (every read uses an interpolant as is)"]
+    out = ["  dependent reads (deepest first):"]
+    for read in shown[:limit]:
+        path = " -> ".join(_line_ref(s) for s in read.chain)
+        out.append(f"    order {read.order}: {path}: {_source_line(result, read.span) if read.span else ''}".rstrip())
+    if len(shown) > limit:
+        out.append(f"    ... and {len(shown) - limit} more")
+    return out
+
+
+def _costly_lines(result: BudgetResult) -> list[str]:
+    ranked = result.counts.costliest_lines(5)
+    if not ranked:
+        return []
+    out = ["  costliest lines:"]
+    width = max(len(str(slots)) for _, _, slots in ranked)
+    for file, line, slots in ranked:
+        where = f"line {line}" if file == result.file else f"{file}:{line}"
+        noun = "slot " if slots == 1 else "slots"
+        out.append(f"    {where:<9} {slots:>{width}} {noun}  {_source_line(result, (file, line))}".rstrip())
+    return out
+
+
+def _verdict(result: BudgetResult) -> str:
+    if result.counts is None:
+        errors = sum(1 for d in result.diagnostics if d.severity == "error")
+        return f"  {BAD_MARK} not counted: {errors} error{'s' if errors != 1 else ''} (see the diagnostics)"
+    if result.fits:
+        c, limit = result.counts, _limits(result.profile).total_slots
+        room = f" ({c.total}/{limit} slots)" if limit is not None else f" ({c.total} slots)"
+        return f"  {OK_MARK} fits {result.profile}{room}"
+    reasons = "; ".join(v.message for v in result.violations) or "see the diagnostics"
+    return f"  {BAD_MARK} does not fit {result.profile}: {reasons}"
+
+
+def _summary(results: Sequence[BudgetResult]) -> str:
+    fit = sum(1 for r in results if r.fits)
+    failed = sum(1 for r in results if not r.compiled)
+    too_big = len(results) - fit - failed
+    noun = "shader" if len(results) == 1 else "shaders"
+    return f"{len(results)} {noun}: {fit} fit, {too_big} do not fit, {failed} with errors"
+
+
+# ---------------------------------------------------------------- scenes: generic vs specialised
+def format_scene_json(pairs: Sequence[ScenePair]) -> str:
+    """``{"results": [...]}``: each entry is the generic result's object (as :func:`format_json`)
+    with ``specialised`` (the same keys as ``counts``) and ``removed`` after ``counts``, and
+    ``scene``, ``specialised_fits``, ``fixed_uniforms``, ``specialised_diagnostics`` at the end."""
+    return json.dumps({"results": [_scene_json(g, s) for g, s in pairs]}, indent=2, ensure_ascii=False)
+
+
+def _scene_json(generic: BudgetResult, special: BudgetResult) -> dict:
+    base, other = _result_json(generic), _result_json(special)
+    entry = {}
+    for key, value in base.items():
+        entry[key] = value
+        if key == "counts":
+            entry["specialised"] = other["counts"]
+            entry["removed"] = list(special.removed)
+    entry["scene"] = generic.scene
+    entry["specialised_fits"] = special.fits
+    entry["fixed_uniforms"] = {name: _json_value(v) for name, v in special.fixed_uniforms.items()}
+    entry["specialised_diagnostics"] = [d for d in other["diagnostics"] if d not in base["diagnostics"]]
+    return entry
+
+
+def _json_value(value):
+    return list(value) if isinstance(value, tuple) else value
+
+
+def format_scene_text(pairs: Sequence[ScenePair], removed_limit: int = 12) -> str:
+    """Per scene: generic | specialised | delta | limit for every count, what specialisation
+    removed (at most ``removed_limit`` items, then a count) and a verdict line for each build."""
+    parts = [_scene_text(g, s, removed_limit) for g, s in pairs]
+    fit = sum(1 for _, s in pairs if s.fits)
+    noun = "scene" if len(pairs) == 1 else "scenes"
+    parts.append(f"{len(pairs)} {noun}: {fit} fit once specialised, {len(pairs) - fit} do not")
+    return "\n\n".join(parts) + "\n"
+
+
+def _scene_text(generic: BudgetResult, special: BudgetResult, removed_limit: int) -> str:
+    head = f"{generic.scene}: {generic.file}" if generic.scene != generic.file else f"{generic.scene}"
+    lines = [f"{head}: {generic.profile} ({_reason_text(generic.profile_reason)})"]
+    if special.fixed_uniforms:
+        fixed = ", ".join(f"{n} = {format_value(v)}" for n, v in special.fixed_uniforms.items())
+        lines.append(f"  fixed by the scene: {fixed}")
+    if generic.counts is not None or special.counts is not None:
+        lines.append(_pair_table(generic, special))
+    if special.removed:
+        lines.append("  removed by specialisation:")
+        lines += [f"    {item}" for item in special.removed[:removed_limit]]
+        if len(special.removed) > removed_limit:
+            lines.append(f"    ... and {len(special.removed) - removed_limit} more")
+    elif generic.counts is not None and special.counts is not None:
+        lines.append("  removed by specialisation: nothing")
+    lines.append("  generic:     " + _verdict(generic).strip())
+    lines.append("  specialised: " + _verdict(special).strip())
+    return "\n".join(lines)
+
+
+def _pair_table(generic: BudgetResult, special: BudgetResult) -> str:
+    limits = _limits(generic.profile)
+    rows = [("count", "generic", "specialised", "delta", "limit", "")]
+    for key, attr, lim, label in ROWS:
+        g, s = (_count_cell(r, attr, key) for r in (generic, special))
+        delta = _delta(generic, special, attr)
+        limit = getattr(limits, lim) if limits is not None else None
+        mark = "" if special.counts is None else (BAD_MARK if key in {v.key for v in special.violations} else OK_MARK)
+        rows.append((label, g, s, delta, "-" if limit is None else str(limit), mark))
+    widths = [max(len(r[i]) for r in rows) for i in range(5)]
+    return "\n".join(
+        f"  {label:<{widths[0]}}  {g:>{widths[1]}}  {s:>{widths[2]}}  {d:>{widths[3]}}  {lim:>{widths[4]}}  {mark}".rstrip()
+        for label, g, s, d, lim, mark in rows
+    )
+
+
+def _count_cell(result: BudgetResult, attr: str, key: str) -> str:
+    """A count, 'unbounded' for an unbounded executed count, '-' if not counted; a ✗ marks a
+    count over its limit."""
+    if result.counts is None:
+        return "-"
+    used = getattr(result.counts, attr)
+    text = "unbounded" if used is None else str(used)
+    return text + (" " + BAD_MARK if key in {v.key for v in result.violations} else "")
+
+
+def _delta(generic: BudgetResult, special: BudgetResult, attr: str) -> str:
+    if generic.counts is None or special.counts is None:
+        return ""
+    g, s = getattr(generic.counts, attr), getattr(special.counts, attr)
+    if g is None or s is None:
+        return "" if g == s else ("bounded" if g is None else "unbounded")
+    return f"{s - g:+d}" if s != g else "0"
+
+
+def format_value(value: Any) -> str:
+    """A uniform value as the report shows it: ``0.05``, ``true``, ``(1, 0.96, 0.9)``."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (tuple, list)):
+        return "(" + ", ".join(format_value(v) for v in value) + ")"
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+# ---------------------------------------------------------------- the CLI's entries
+def cmd_budget_files(
+    paths: Sequence[str | Path],
+    profile: str | None = None,
+    defines: Mapping[str, str] | None = None,
+    fmt: str = "text",
+    stderr: TextIO | None = None,
+) -> tuple[str, int]:
+    """What ``smcheck budget FILE...`` prints on stdout, and its exit code (0 when every shader
+    fits, else 1).  Diagnostics, located and with caret excerpts, go to ``stderr`` (default
+    ``sys.stderr``) as each shader is checked; the JSON report also carries them."""
+    stderr = stderr if stderr is not None else sys.stderr
+    results = []
+    for path in paths:
+        results.append(budget.check_file(path, profile, defines))
+        for diag in results[-1].diagnostics:
+            print(format_diagnostic(diag, results[-1].sources), file=stderr)
+    text = format_json(results) + "\n" if fmt == "json" else format_text(results) + "\n"
+    return text, 0 if all(r.fits for r in results) else 1
+
+
+def cmd_budget_scene(
+    scene_path: str | Path | Sequence[str | Path],
+    profile: str | None = None,
+    defines: Mapping[str, str] | None = None,
+    fmt: str = "text",
+    stderr: TextIO | None = None,
+) -> tuple[str, int]:
+    """What ``smcheck budget --scene`` prints on stdout, and its exit code.
+
+    Exit 0 when every scene's specialised shader fits, 1 when one does not (or has errors),
+    2 for a usage error (an unknown profile, an unknown format, a scene path that does not
+    exist).  Diagnostics, located and with caret excerpts, go to ``stderr`` (default
+    ``sys.stderr``), as for ``smcheck budget``; the JSON report also carries them.
+    """
+    stderr = stderr if stderr is not None else sys.stderr
+    paths = [scene_path] if isinstance(scene_path, (str, Path)) else list(scene_path)
+    if fmt not in ("text", "json"):
+        return f"smcheck: error: unknown format {fmt!r} (text or json)\n", 2
+    missing = [p for p in paths if not Path(p).exists()]
+    if missing or not paths:
+        return f"smcheck: error: {missing[0] if missing else '--scene'}: no such scene file\n", 2
+    try:
+        pairs = [budget.check_scene(p, profile, defines) for p in paths]
+    except SmcheckError as exc:  # an unknown explicit profile
+        return "".join(f"smcheck: error: {d.message}\n" for d in exc.diagnostics), 2
+    for generic, special in pairs:
+        printed = set()
+        for diag in [*generic.diagnostics, *special.diagnostics]:
+            if diag not in printed:
+                printed.add(diag)
+                print(format_diagnostic(diag, special.sources), file=stderr)
+    text = format_scene_json(pairs) if fmt == "json" else format_scene_text(pairs)
+    return text, 0 if all(special.fits for _, special in pairs) else 1
