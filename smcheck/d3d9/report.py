@@ -50,7 +50,10 @@ def _limits(profile: str) -> profiles.Limits | None:
 
 # ---------------------------------------------------------------- shader files: JSON
 def format_json(results: Sequence[BudgetResult]) -> str:
-    """``{"results": [...]}``, one object per shader (docs/cost-model.md has the schema)."""
+    """``{"results": [...]}``, one object per shader: ``file``, ``profile``, ``fits``, ``counts`` and
+    ``limits`` (both keyed by the JSON keys of :data:`ROWS`; a limit of null = no separate cap, an
+    executed count of null = unbounded) and ``diagnostics`` (``severity``, ``line``, ``column``,
+    ``code``, ``message``)."""
     return json.dumps({"results": [_result_json(r) for r in results]}, indent=2, ensure_ascii=False)
 
 
