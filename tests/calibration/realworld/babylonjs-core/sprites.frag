@@ -1,0 +1,425 @@
+// source: @babylonjs/core@9.37.1 Shaders/sprites.fragment.js (spritesPixelShader)
+// license: Apache-2.0
+// verbatim: lines 17-425
+// sprite renderer.
+// wrapper: #version 330 (Babylon's WebGL2 path emits #version 300 es); Babylon's WebGL2 text rewrites (varying -> in, texture2D -> texture, gl_FragColor -> glFragColor) done with #defines
+// #include<> inlined verbatim as Babylon's ShaderProcessor resolves them (Shaders/ShadersInclude/): prePassDeclaration, objectIdFunctions, fogFragmentDeclaration, logDepthDeclaration, helperFunctions, logDepthFragment, fogFragment, imageProcessingCompatibility, geometryRenderingFragment
+#version 330
+#define WEBGL2
+#define varying in
+out vec4 glFragColor;
+#define gl_FragColor glFragColor
+#define texture2D texture
+#define textureCube texture
+#define texture2DLodEXT textureLod
+#define textureCubeLodEXT textureLod
+precision highp float;
+#ifdef LOGARITHMICDEPTH
+#extension GL_EXT_frag_depth : enable
+#endif
+#ifdef PREPASS
+#extension GL_EXT_draw_buffers : require
+#ifdef PREPASS_MESH_BLEND_TAG
+#if SCENE_MRT_COUNT>0
+#if PREPASS_MESH_BLEND_TAG_INDEX==0
+layout(location=0) out highp uvec4 meshBlendTagOutput;
+#else
+layout(location=0) out highp vec4 glFragData0;
+#endif
+#endif
+#if SCENE_MRT_COUNT>1
+#if PREPASS_MESH_BLEND_TAG_INDEX==1
+layout(location=1) out highp uvec4 meshBlendTagOutput;
+#else
+layout(location=1) out highp vec4 glFragData1;
+#endif
+#endif
+#if SCENE_MRT_COUNT>2
+#if PREPASS_MESH_BLEND_TAG_INDEX==2
+layout(location=2) out highp uvec4 meshBlendTagOutput;
+#else
+layout(location=2) out highp vec4 glFragData2;
+#endif
+#endif
+#if SCENE_MRT_COUNT>3
+#if PREPASS_MESH_BLEND_TAG_INDEX==3
+layout(location=3) out highp uvec4 meshBlendTagOutput;
+#else
+layout(location=3) out highp vec4 glFragData3;
+#endif
+#endif
+#if SCENE_MRT_COUNT>4
+#if PREPASS_MESH_BLEND_TAG_INDEX==4
+layout(location=4) out highp uvec4 meshBlendTagOutput;
+#else
+layout(location=4) out highp vec4 glFragData4;
+#endif
+#endif
+#if SCENE_MRT_COUNT>5
+#if PREPASS_MESH_BLEND_TAG_INDEX==5
+layout(location=5) out highp uvec4 meshBlendTagOutput;
+#else
+layout(location=5) out highp vec4 glFragData5;
+#endif
+#endif
+#if SCENE_MRT_COUNT>6
+#if PREPASS_MESH_BLEND_TAG_INDEX==6
+layout(location=6) out highp uvec4 meshBlendTagOutput;
+#else
+layout(location=6) out highp vec4 glFragData6;
+#endif
+#endif
+#if SCENE_MRT_COUNT>7
+#if PREPASS_MESH_BLEND_TAG_INDEX==7
+layout(location=7) out highp uvec4 meshBlendTagOutput;
+#else
+layout(location=7) out highp vec4 glFragData7;
+#endif
+#endif
+void writeGeometryFragmentOutput(highp int index,highp vec4 value) {
+#if SCENE_MRT_COUNT>0 && PREPASS_MESH_BLEND_TAG_INDEX != 0
+if (index==0) { glFragData0=value; }
+#endif
+#if SCENE_MRT_COUNT>1 && PREPASS_MESH_BLEND_TAG_INDEX != 1
+if (index==1) { glFragData1=value; }
+#endif
+#if SCENE_MRT_COUNT>2 && PREPASS_MESH_BLEND_TAG_INDEX != 2
+if (index==2) { glFragData2=value; }
+#endif
+#if SCENE_MRT_COUNT>3 && PREPASS_MESH_BLEND_TAG_INDEX != 3
+if (index==3) { glFragData3=value; }
+#endif
+#if SCENE_MRT_COUNT>4 && PREPASS_MESH_BLEND_TAG_INDEX != 4
+if (index==4) { glFragData4=value; }
+#endif
+#if SCENE_MRT_COUNT>5 && PREPASS_MESH_BLEND_TAG_INDEX != 5
+if (index==5) { glFragData5=value; }
+#endif
+#if SCENE_MRT_COUNT>6 && PREPASS_MESH_BLEND_TAG_INDEX != 6
+if (index==6) { glFragData6=value; }
+#endif
+#if SCENE_MRT_COUNT>7 && PREPASS_MESH_BLEND_TAG_INDEX != 7
+if (index==7) { glFragData7=value; }
+#endif
+}
+#define WRITE_GEOMETRY_FRAGMENT_OUTPUT(INDEX,VALUE) writeGeometryFragmentOutput(INDEX,VALUE)
+#else
+layout(location=0) out highp vec4 glFragData[SCENE_MRT_COUNT];
+#define WRITE_GEOMETRY_FRAGMENT_OUTPUT(INDEX,VALUE) gl_FragData[INDEX]=VALUE
+#endif
+highp vec4 gl_FragColor;
+#ifndef PREPASS_CUSTOM_VARYINGS
+#ifdef PREPASS_LOCAL_POSITION
+varying highp vec3 vPosition;
+#endif
+#ifdef PREPASS_DEPTH
+varying highp vec3 vViewPos;
+#endif
+#ifdef PREPASS_NORMALIZED_VIEW_DEPTH
+varying highp float vNormViewDepth;
+#endif
+#if (defined(PREPASS_VELOCITY) || defined(PREPASS_VELOCITY_LINEAR)) && !defined(PREPASS_VELOCITY_ZERO)
+varying highp vec4 vCurrentPosition;varying highp vec4 vPreviousPosition;
+#endif
+#endif
+#ifdef PREPASS_OBJECT_ID
+uniform highp float objectId;
+highp vec4 encodeObjectId(highp float objectId) {
+#ifdef PREPASS_OBJECT_ID_R8
+return vec4(objectId/255.0,0.0,0.0,1.0);
+#else
+highp float id=floor(objectId);highp vec3 encodedId=vec3(
+floor(mod(id,16777216.0)/65536.0),
+floor(mod(id,65536.0)/256.0),
+mod(id,256.0)
+)/255.0;return vec4(encodedId,step(0.5,id));
+#endif
+}
+
+#endif
+#ifdef PREPASS_MESH_BLEND_TAG
+uniform highp int meshBlendTag;
+#endif
+#endif
+
+uniform bool alphaTest;varying vec4 vColor;
+#ifdef PREPASS
+uniform float geometryZeroAlphaDiscard;
+#ifdef PREPASS_POSITION
+varying vec3 vPositionW;
+#endif
+#ifdef PREPASS_NORMAL
+varying vec3 vNormalV;
+#endif
+#ifdef PREPASS_WORLD_NORMAL
+varying vec3 vNormalW;
+#endif
+#endif
+varying vec2 vUV;uniform sampler2D diffuseSampler;
+#ifdef FOG
+#define FOGMODE_NONE 0.
+#define FOGMODE_EXP 1.
+#define FOGMODE_EXP2 2.
+#define FOGMODE_LINEAR 3.
+#define E 2.71828
+uniform vec4 vFogInfos;uniform vec3 vFogColor;varying vec3 vFogDistance;float CalcFogFactor()
+{float fogCoeff=1.0;float fogStart=vFogInfos.y;float fogEnd=vFogInfos.z;float fogDensity=vFogInfos.w;float fogDistance=length(vFogDistance);if (FOGMODE_LINEAR==vFogInfos.x)
+{fogCoeff=(fogEnd-fogDistance)/(fogEnd-fogStart);}
+else if (FOGMODE_EXP==vFogInfos.x)
+{fogCoeff=1.0/pow(E,fogDistance*fogDensity);}
+else if (FOGMODE_EXP2==vFogInfos.x)
+{fogCoeff=1.0/pow(E,fogDistance*fogDistance*fogDensity*fogDensity);}
+return clamp(fogCoeff,0.0,1.0);}
+#endif
+
+#ifdef LOGARITHMICDEPTH
+uniform float logarithmicDepthConstant;varying float vFragmentDepth;
+#endif
+
+const float PI=3.1415926535897932384626433832795;const float TWO_PI=6.283185307179586;const float HALF_PI=1.5707963267948966;const float RECIPROCAL_PI=0.3183098861837907;const float RECIPROCAL_PI2=0.15915494309189535;const float RECIPROCAL_PI4=0.07957747154594767;const float HALF_MIN=5.96046448e-08; 
+const float LinearEncodePowerApprox=2.2;const float GammaEncodePowerApprox=1.0/LinearEncodePowerApprox;const vec3 LuminanceEncodeApprox=vec3(0.2126,0.7152,0.0722);const float Epsilon=0.0000001;
+#define saturate(x) clamp(x,0.0,1.0)
+#define absEps(x) abs(x)+Epsilon
+#define maxEps(x) max(x,Epsilon)
+#define saturateEps(x) clamp(x,Epsilon,1.0)
+mat3 transposeMat3(mat3 inMatrix) {vec3 i0=inMatrix[0];vec3 i1=inMatrix[1];vec3 i2=inMatrix[2];mat3 outMatrix=mat3(
+vec3(i0.x,i1.x,i2.x),
+vec3(i0.y,i1.y,i2.y),
+vec3(i0.z,i1.z,i2.z)
+);return outMatrix;}
+mat3 inverseMat3(mat3 inMatrix) {float a00=inMatrix[0][0],a01=inMatrix[0][1],a02=inMatrix[0][2];float a10=inMatrix[1][0],a11=inMatrix[1][1],a12=inMatrix[1][2];float a20=inMatrix[2][0],a21=inMatrix[2][1],a22=inMatrix[2][2];float b01=a22*a11-a12*a21;float b11=-a22*a10+a12*a20;float b21=a21*a10-a11*a20;float det=a00*b01+a01*b11+a02*b21;return mat3(b01,(-a22*a01+a02*a21),(a12*a01-a02*a11),
+b11,(a22*a00-a02*a20),(-a12*a00+a02*a10),
+b21,(-a21*a00+a01*a20),(a11*a00-a01*a10))/det;}
+#if USE_EXACT_SRGB_CONVERSIONS
+vec3 toLinearSpaceExact(vec3 color)
+{vec3 nearZeroSection=0.0773993808*color;vec3 remainingSection=pow(0.947867299*(color+vec3(0.055)),vec3(2.4));
+#if defined(WEBGL2) || defined(WEBGPU) || defined(NATIVE)
+return mix(remainingSection,nearZeroSection,lessThanEqual(color,vec3(0.04045)));
+#else
+return
+vec3(
+color.r<=0.04045 ? nearZeroSection.r : remainingSection.r,
+color.g<=0.04045 ? nearZeroSection.g : remainingSection.g,
+color.b<=0.04045 ? nearZeroSection.b : remainingSection.b);
+#endif
+}
+vec3 toGammaSpaceExact(vec3 color)
+{vec3 nearZeroSection=12.92*color;vec3 remainingSection=1.055*pow(color,vec3(0.41666))-vec3(0.055);
+#if defined(WEBGL2) || defined(WEBGPU) || defined(NATIVE)
+return mix(remainingSection,nearZeroSection,lessThanEqual(color,vec3(0.0031308)));
+#else
+return
+vec3(
+color.r<=0.0031308 ? nearZeroSection.r : remainingSection.r,
+color.g<=0.0031308 ? nearZeroSection.g : remainingSection.g,
+color.b<=0.0031308 ? nearZeroSection.b : remainingSection.b);
+#endif
+}
+#endif
+float toLinearSpace(float color)
+{
+#if USE_EXACT_SRGB_CONVERSIONS
+float nearZeroSection=0.0773993808*color;float remainingSection=pow(0.947867299*(color+0.055),2.4);return color<=0.04045 ? nearZeroSection : remainingSection;
+#else
+return pow(color,LinearEncodePowerApprox);
+#endif
+}
+vec3 toLinearSpace(vec3 color)
+{
+#if USE_EXACT_SRGB_CONVERSIONS
+return toLinearSpaceExact(color);
+#else
+return pow(color,vec3(LinearEncodePowerApprox));
+#endif
+}
+vec4 toLinearSpace(vec4 color)
+{
+#if USE_EXACT_SRGB_CONVERSIONS
+return vec4(toLinearSpaceExact(color.rgb),color.a);
+#else
+return vec4(pow(color.rgb,vec3(LinearEncodePowerApprox)),color.a);
+#endif
+}
+float toGammaSpace(float color)
+{
+#if USE_EXACT_SRGB_CONVERSIONS
+float nearZeroSection=12.92*color;float remainingSection=1.055*pow(color,0.41666)-0.055;return color<=0.0031308 ? nearZeroSection : remainingSection;
+#else
+return pow(color,GammaEncodePowerApprox);
+#endif
+}
+vec3 toGammaSpace(vec3 color)
+{
+#if USE_EXACT_SRGB_CONVERSIONS
+return toGammaSpaceExact(color);
+#else
+return pow(color,vec3(GammaEncodePowerApprox));
+#endif
+}
+vec4 toGammaSpace(vec4 color)
+{
+#if USE_EXACT_SRGB_CONVERSIONS
+return vec4(toGammaSpaceExact(color.rgb),color.a);
+#else
+return vec4(pow(color.rgb,vec3(GammaEncodePowerApprox)),color.a);
+#endif
+}
+float square(float value)
+{return value*value;}
+vec3 square(vec3 value)
+{return value*value;}
+float pow5(float value) {float sq=value*value;return sq*sq*value;}
+vec3 double_refract(vec3 I,vec3 N,float eta) {vec3 Tfront=refract(I,N,1.0/eta);vec3 Nback=normalize(reflect(N,Tfront));return refract(Tfront,-Nback,eta);}
+float getLuminanceUnclamped(vec3 color)
+{return dot(color,LuminanceEncodeApprox);}
+float getLuminance(vec3 color)
+{return saturate(getLuminanceUnclamped(color));}
+float getRand(vec2 seed) {return fract(sin(dot(seed.xy ,vec2(12.9898,78.233)))*43758.5453);}
+float dither(vec2 seed,float varianceAmount) {float rand=getRand(seed);float normVariance=varianceAmount/255.0;float dither=mix(-normVariance,normVariance,rand);return dither;}
+const float rgbdMaxRange=255.;vec4 toRGBD(vec3 color) {float maxRGB=maxEps(max(color.r,max(color.g,color.b)));float D =max(rgbdMaxRange/maxRGB,1.);D =saturate(floor(D)/255.);vec3 rgb=color.rgb*D;rgb=toGammaSpace(rgb);return vec4(saturate(rgb),D);}
+vec3 fromRGBD(vec4 rgbd) {rgbd.rgb=toLinearSpace(rgbd.rgb);return rgbd.rgb/rgbd.a;}
+vec3 parallaxCorrectNormal( vec3 vertexPos,vec3 origVec,vec3 cubeSize,vec3 cubePos ) {vec3 invOrigVec=vec3(1.)/origVec;vec3 halfSize=cubeSize*0.5;vec3 intersecAtMaxPlane=(cubePos+halfSize-vertexPos)*invOrigVec;vec3 intersecAtMinPlane=(cubePos-halfSize-vertexPos)*invOrigVec;vec3 largestIntersec=max(intersecAtMaxPlane,intersecAtMinPlane);float distance=min(min(largestIntersec.x,largestIntersec.y),largestIntersec.z);vec3 intersectPositionWS=vertexPos+origVec*distance;return intersectPositionWS-cubePos;}
+vec3 equirectangularToCubemapDirection(vec2 uv) {float longitude=uv.x*TWO_PI-PI;float latitude=HALF_PI-uv.y*PI;vec3 direction;direction.x=cos(latitude)*sin(longitude);direction.y=sin(latitude);direction.z=cos(latitude)*cos(longitude);return direction;}
+float sqrtClamped(float value) {return sqrt(max(value,0.));}
+float avg(vec3 value) {return dot(value,vec3(0.333333333));}
+#if defined(WEBGL2) || defined(WEBGPU) || defined(NATIVE)
+precision highp int;uint extractBits(uint value,int offset,int width) {return (value>>offset) & ((1u<<width)-1u);}
+int onlyBitPosition(uint value) {return (floatBitsToInt(float(value))>>23)-0x7f;}
+vec3 singleScatterToMultiScatterAlbedo(vec3 rho_ss) {vec3 s=sqrt(max(vec3(1.0)-rho_ss,vec3(0.0)));return (vec3(1.0)-s)*(vec3(1.0)-vec3(0.139)*s)/(vec3(1.0)+vec3(1.17)*s);}
+vec3 multiScatterToSingleScatterAlbedo(vec3 rho_ms) {vec3 s=4.09712+4.20863*rho_ms-sqrt(9.59217+41.6808*rho_ms+17.7126*rho_ms*rho_ms);s=mix(s,vec3(1.0),vec3(lessThanEqual(rho_ms,vec3(0.0))));return 1.0-s*s;}
+vec3 multiScatterToSingleScatterAlbedo(vec3 rho_ms,float aniso) {vec3 s=4.09712+4.20863*rho_ms-sqrt(9.59217+41.6808*rho_ms+17.7126*rho_ms*rho_ms);s=mix(s,vec3(1.0),vec3(lessThanEqual(rho_ms,vec3(0.0))));return (1.0-s*s)/maxEps(1.0-aniso*s*s);}
+float min3(vec3 v) {return min(v.x,min(v.y,v.z));}
+float max3(vec3 v) {return max(v.x,max(v.y,v.z));}
+float uint2float(uint i) {return uintBitsToFloat(0x3F800000u | (i>>9u))-1.0;}
+vec2 plasticSequence(const uint rstate) {return vec2(uint2float(rstate*3242174889u),
+uint2float(rstate*2447445414u));}
+#endif
+
+#define CUSTOM_FRAGMENT_DEFINITIONS
+#ifdef PIXEL_PERFECT
+vec2 uvPixelPerfect(vec2 uv) {vec2 res=vec2(textureSize(diffuseSampler,0));uv=uv*res;vec2 seam=floor(uv+0.5);uv=seam+clamp((uv-seam)/fwidth(uv),-0.5,0.5);return uv/res;}
+#endif
+void main(void) {
+#define CUSTOM_FRAGMENT_MAIN_BEGIN
+#ifdef PIXEL_PERFECT
+vec2 uv=uvPixelPerfect(vUV);
+#else
+vec2 uv=vUV;
+#endif
+vec4 color=texture2D(diffuseSampler,uv);float fAlphaTest=float(alphaTest);if (fAlphaTest != 0.)
+{if (color.a<0.95)
+discard;}
+color*=vColor;
+#ifdef PREPASS
+#if defined(PREPASS_ALBEDO) || defined(PREPASS_ALBEDO_SQRT)
+vec3 geometryAlbedo=toLinearSpace(color.rgb);
+#endif
+if (fAlphaTest==0.0 && color.a==0.0 && geometryZeroAlphaDiscard>0.0) {discard;}
+#endif
+#ifdef LOGARITHMICDEPTH
+gl_FragDepthEXT=log2(vFragmentDepth)*logarithmicDepthConstant*0.5;
+#endif
+
+#ifdef FOG
+float fog=CalcFogFactor();
+#ifdef PBR
+fog=toLinearSpace(fog);
+#endif
+color.rgb=mix(vFogColor,color.rgb,fog);
+#endif
+
+gl_FragColor=color;
+#ifdef IMAGEPROCESSINGPOSTPROCESS
+gl_FragColor.rgb=pow(gl_FragColor.rgb,vec3(2.2));
+#endif
+
+#ifdef PREPASS
+vec4 geometryColor=gl_FragColor;
+#ifdef PREPASS_POSITION
+vec3 geometryPositionW=vPositionW;
+#endif
+#ifdef PREPASS_LOCAL_POSITION
+vec3 geometryPositionL=vPosition;
+#endif
+#ifdef PREPASS_DEPTH
+float geometryViewDepth=vViewPos.z;
+#endif
+#ifdef PREPASS_NORMALIZED_VIEW_DEPTH
+float geometryNormalizedViewDepth=vNormViewDepth;
+#endif
+#ifdef PREPASS_NORMAL
+vec3 geometryNormalV=vNormalV;
+#endif
+#ifdef PREPASS_WORLD_NORMAL
+vec3 geometryNormalW=vNormalW;
+#endif
+#if defined(PREPASS_VELOCITY) || defined(PREPASS_VELOCITY_LINEAR)
+vec4 geometryCurrentPosition=vCurrentPosition;vec4 geometryPreviousPosition=vPreviousPosition;
+#endif
+#ifdef PREPASS
+#if SCENE_MRT_COUNT>0
+float geometryCoverage=geometryColor.a>0.4 ? 1.0 : 0.0;
+#ifdef PREPASS_COLOR
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_COLOR_INDEX,geometryColor);
+#endif
+#ifdef PREPASS_POSITION
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_POSITION_INDEX,vec4(geometryPositionW,geometryCoverage));
+#endif
+#ifdef PREPASS_LOCAL_POSITION
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_LOCAL_POSITION_INDEX,vec4(geometryPositionL,geometryCoverage));
+#endif
+#ifdef PREPASS_DEPTH
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_DEPTH_INDEX,vec4(geometryViewDepth,0.0,0.0,geometryCoverage));
+#endif
+#ifdef PREPASS_NORMALIZED_VIEW_DEPTH
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_NORMALIZED_VIEW_DEPTH_INDEX,vec4(geometryNormalizedViewDepth,0.0,0.0,geometryCoverage));
+#endif
+#ifdef PREPASS_SCREENSPACE_DEPTH
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_SCREENSPACE_DEPTH_INDEX,vec4(gl_FragCoord.z,0.0,0.0,geometryCoverage));
+#endif
+#ifdef PREPASS_NORMAL
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_NORMAL_INDEX,vec4(geometryNormalV,geometryCoverage));
+#endif
+#ifdef PREPASS_WORLD_NORMAL
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_WORLD_NORMAL_INDEX,vec4(geometryNormalW*0.5+0.5,geometryCoverage));
+#endif
+#ifdef PREPASS_ALBEDO
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_ALBEDO_INDEX,vec4(geometryAlbedo,geometryCoverage));
+#endif
+#ifdef PREPASS_ALBEDO_SQRT
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_ALBEDO_SQRT_INDEX,vec4(sqrt(max(geometryAlbedo,vec3(0.0))),geometryCoverage));
+#endif
+#ifdef PREPASS_REFLECTIVITY
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_REFLECTIVITY_INDEX,vec4(0.0,0.0,0.0,geometryCoverage));
+#endif
+#ifdef PREPASS_IRRADIANCE
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_IRRADIANCE_INDEX,vec4(0.0,0.0,0.0,geometryCoverage));
+#endif
+#ifdef PREPASS_IRRADIANCE_LEGACY
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_IRRADIANCE_LEGACY_INDEX,vec4(0.0));
+#endif
+#if defined(PREPASS_VELOCITY) || defined(PREPASS_VELOCITY_LINEAR)
+#ifdef PREPASS_VELOCITY_ZERO
+vec2 geometryMotion=vec2(0.0);
+#else
+vec2 geometryMotion=0.5*(geometryCurrentPosition.xy/geometryCurrentPosition.w-geometryPreviousPosition.xy/geometryPreviousPosition.w);
+#endif
+#ifdef PREPASS_VELOCITY
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_VELOCITY_INDEX,vec4(pow(abs(geometryMotion),vec2(1.0/3.0))*sign(geometryMotion)*0.5+0.5,0.0,geometryCoverage));
+#endif
+#ifdef PREPASS_VELOCITY_LINEAR
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_VELOCITY_LINEAR_INDEX,vec4(-geometryMotion,0.0,geometryCoverage));
+#endif
+#endif
+#ifdef PREPASS_OBJECT_ID
+WRITE_GEOMETRY_FRAGMENT_OUTPUT(PREPASS_OBJECT_ID_INDEX,encodeObjectId(objectId)*geometryCoverage);
+#endif
+#ifdef PREPASS_MESH_BLEND_TAG
+meshBlendTagOutput=geometryCoverage>0.0 ? uvec4(uint(meshBlendTag),0u,0u,0u) : uvec4(0u);
+#endif
+#endif
+#endif
+
+#endif
+#define CUSTOM_FRAGMENT_MAIN_END
+}
