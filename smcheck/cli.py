@@ -19,6 +19,8 @@ import traceback
 from pathlib import Path
 from typing import Sequence
 
+from smcheck import __version__
+
 from smcheck.output import FileError, check_writable, finite_or_null, write_images, write_png
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
@@ -328,11 +330,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     outputs = planned_outputs(args, ("output", "npy", "heatmap"))
     scene = load_scene_or_fail(args.scene)
     result = runscene.run_scene(scene, profile=args.profile, precision=args.precision,
-                                defines=parse_defines(args.define))
+                                defines=parse_defines(args.define), specialise=args.specialise)
     print_warnings(result.warnings)
     write_images(outputs, result.color, heat=(result.executed, result.texture_reads))
     print(f"{args.scene}: ran {scene.shader_path.name} as {result.profile} ({result.profile_reason}), "
-          f"{result.precision}, {scene.width}x{scene.height}, {int(result.covered.sum())} pixels in "
+          f"{result.precision}{', specialised' if result.specialised else ''}, {scene.width}x{scene.height}, {int(result.covered.sum())} pixels in "
           f"{result.seconds * 1e3:.0f} ms; executed per pixel mean {nanmean(result.executed):.1f}, "
           f"texture reads mean {nanmean(result.texture_reads):.1f} (max {nanmax(result.texture_reads):.0f})")
     if result.limited_pixels:
@@ -385,6 +387,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
 def cmd_demo(args: argparse.Namespace) -> int:
     from smcheck.tools import demo
 
+    if not 16 <= args.size <= 2048:
+        raise UsageError(f"--size {args.size}: expected a panel size from 16 to 2048 pixels")
     outputs = planned_outputs(args, ("output",))
     figure = demo.figure1(size=args.size)
     write_png(outputs["output"], figure)
@@ -425,11 +429,30 @@ def _reporting_errors(command, args: argparse.Namespace) -> int:
         return EXIT_USAGE if usage else EXIT_FAIL
 
 
+DESCRIPTION = """\
+smcheck tells you, before you ship, whether a GLSL fragment shader fits a Direct3D 9 pixel-shader
+profile (ps_2_0, ps_2_a, ps_2_b, ps_3_0), counting slots, registers and dependent texture reads the
+way Microsoft's compiler does; runs the shader on the CPU with the profile's precision and control
+flow; and renders it on a real OpenGL driver to prove that a fallback and the native loop path
+draw the same picture."""
+
+EPILOG = """\
+exit codes:
+  0  success (every shader fits, every gate passed)
+  1  a shader has errors or does not fit, or a comparison gate failed
+  2  usage error (bad option, missing file, impossible value)
+  3  internal error (a bug in smcheck; SMCHECK_TRACEBACK=1 shows where)
+
+'smcheck COMMAND --help' describes each command; docs/ has the details."""
+
+
 def build_parser() -> argparse.ArgumentParser:
     from smcheck.d3d9.profiles import PRECISIONS, names
 
     profile_choices = names()
-    parser = _Parser(prog="smcheck", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="smcheck", description=DESCRIPTION, epilog=EPILOG,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"smcheck {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
     p = sub.add_parser("parse", help="preprocess, parse and type-check shaders")
@@ -473,6 +496,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--profile", choices=profile_choices, help="profile to compile and run for (default: scene, comment, folder)")
     p.add_argument("--precision", choices=PRECISIONS, help="arithmetic (default: ps_3_0 fp32, ps_2_x fp24)")
     p.add_argument("--heatmap", metavar="PNG", help="write executed instructions (left) and texture reads (right) per pixel")
+    p.add_argument("--specialise", action="store_true",
+                   help="run the program specialised on the scene's uniforms (as budget --scene counts it); "
+                        "it draws the same pixels")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.set_defaults(func=cmd_run)
 
@@ -528,6 +554,9 @@ def _stress_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    from smcheck.output import ascii_fallback_for_unencodable_text
+
+    ascii_fallback_for_unencodable_text()
     parser = build_parser()
     try:
         args = parser.parse_args(argv)

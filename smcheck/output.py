@@ -136,3 +136,44 @@ def finite_or_null(value: Any) -> Any:
     if isinstance(value, list):
         return [finite_or_null(v) for v in value]
     return None if isinstance(value, float) and not math.isfinite(value) else value
+
+
+#: What a console that cannot show a character gets instead (a cp1252 or ASCII build log).
+ASCII_FALLBACK = {
+    "✓": "ok", "✗": "x", "×": "x", "·": ".", "±": "+-", "≤": "<=", "≥": ">=", "−": "-", "–": "-",
+    "—": "--", "½": "1/2", "²": "^2", "→": "->", "←": "<-", "…": "...", "°": "deg", "µ": "u",
+    "─": "-", "━": "-", "│": "|", "┃": "|", "┌": "+", "┐": "+", "└": "+", "┘": "+", "├": "+",
+    "┤": "+", "┬": "+", "┴": "+", "┼": "+", "╭": "+", "╮": "+", "╰": "+", "╯": "+", "▶": ">",
+}
+_HANDLER = "smcheck-ascii"
+
+
+def _ascii_replacement(error: UnicodeError) -> tuple[str, int]:
+    if not isinstance(error, UnicodeEncodeError):
+        raise error
+    text = error.object[error.start:error.end]
+    return "".join(ASCII_FALLBACK.get(ch, "?") for ch in text), error.end
+
+
+def ascii_fallback_for_unencodable_text() -> None:
+    """Let stdout and stderr write characters their encoding lacks as ASCII look-alikes
+    (✓ → ok, × → x, box lines → - | +) instead of raising UnicodeEncodeError.
+
+        >>> import codecs; _ = ascii_fallback_for_unencodable_text()
+        >>> "✓ fits 12×12".encode("cp1252", errors="smcheck-ascii")
+        b'ok fits 12x12'
+    """
+    import codecs
+    import sys
+
+    try:
+        codecs.lookup_error(_HANDLER)
+    except LookupError:
+        codecs.register_error(_HANDLER, _ascii_replacement)
+    for stream in (sys.stdout, sys.stderr):
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is not None:
+            try:
+                reconfigure(errors=_HANDLER)
+            except (ValueError, OSError):  # a closed or detached stream: nothing to protect
+                pass

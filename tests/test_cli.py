@@ -41,6 +41,24 @@ def test_run_writes_png_npy_and_heatmap(tmp_path, scene32, capsys):
     assert not list(tmp_path.glob(".*"))  # no temporary files left
 
 
+@pytest.mark.parametrize("name, precision", [("normal_map", None), ("normal_map", "fp16"),
+                                             ("steep_parallax_depth", None), ("steep_parallax_depth", "fp24")])
+def test_run_specialise_draws_the_generic_pixels_bit_for_bit(tmp_path, capsys, name, precision):
+    """--specialise runs the program with the scene's uniforms folded in (budget --scene's second
+    column); folding computes at the precision the program runs at, so not one bit changes."""
+    text = (SCENES / f"{name}.toml").read_text().replace("resolution = [512, 512]", "resolution = [32, 32]")
+    scene = tmp_path / f"{name}.toml"
+    scene.write_text(text)
+    extra = ["--precision", precision] if precision else []
+    images = {}
+    for flag in ([], ["--specialise"]):
+        npy = tmp_path / f"{name}{len(flag)}.npy"
+        code, out, _ = smcheck(capsys, "run", scene, "--npy", npy, *extra, *flag)
+        assert code == 0 and (", specialised," in out) == bool(flag)
+        images[bool(flag)] = np.load(npy)
+    assert images[True].tobytes() == images[False].tobytes()
+
+
 def test_run_profile_and_precision_options(scene32, capsys):
     code, out, _ = smcheck(capsys, "run", scene32, "--profile", "ps_3_0", "--precision", "fp16")
     assert code == 0 and "ps_3_0 (option), fp16" in out
@@ -167,3 +185,37 @@ def test_profile_and_precision_choices_come_from_the_profile_data(capsys):
     assert code == 2 and all(name in err for name in names())
     code, _, err = smcheck(capsys, "run", "x.toml", "--precision", "fp8")
     assert code == 2 and all(mode in err for mode in PRECISIONS)
+
+
+# ---------------------------------------------------------------- help, version, encodings
+def test_version_and_help_say_what_the_tool_does_and_list_exit_codes(capsys):
+    from smcheck import __version__
+
+    code, out, _ = smcheck(capsys, "--version")
+    assert code == 0 and out.strip() == f"smcheck {__version__}"
+    code, out, _ = smcheck(capsys, "--help")
+    assert code == 0 and "Direct3D 9 pixel-shader" in out
+    assert all(f"  {n}  " in out for n in "0123")
+
+
+def test_demo_size_out_of_range_is_a_usage_error(capsys, tmp_path):
+    code, _, err = smcheck(capsys, "demo", "--size", "0", "-o", str(tmp_path / "f.png"))
+    assert code == 2 and "--size 0" in err and not (tmp_path / "f.png").exists()
+
+
+@pytest.mark.parametrize("encoding", ["cp1252", "ascii"])
+def test_a_console_that_cannot_show_marks_gets_ascii(encoding):
+    """A Windows build log (cp1252) or a plain ASCII pipe must not crash on ✓ ✗ × or box lines."""
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "PYTHONIOENCODING": encoding}
+    shader = str(ROOT / "shaders" / "ps20" / "normal_map.frag")
+    for args in (["budget", shader], ["budget", str(ROOT / "shaders" / "ps30" / "relief.frag"), "--profile", "ps_2_0"]):
+        done = subprocess.run([sys.executable, "-m", "smcheck", *args], capture_output=True, env=env)
+        assert done.returncode in (0, 1), done.stderr.decode(encoding, "replace")
+        assert b"internal error" not in done.stderr
+        done.stdout.decode(encoding)  # what was written is valid in that encoding
+    assert b"ok fits ps_2_0" in subprocess.run([sys.executable, "-m", "smcheck", "budget", shader],
+                                               capture_output=True, env=env).stdout
