@@ -550,7 +550,7 @@ def _stress_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quads", type=int, default=16, help="2x2 quads per probe (default 16)")
     p.add_argument("--json", metavar="PATH", help="write the full report as JSON ('-' = stdout, no table)")
     p.add_argument("--plots", metavar="DIR", help="write the docs/stability.md figures (PNG) into DIR")
-    p.add_argument("--all", action="store_true", help="list stable cases too")
+    p.add_argument("--all", action="store_true", help="also print the full per-case table, stable cases included")
 
 
 def main(argv: Sequence[str] | None = None) -> int:

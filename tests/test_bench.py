@@ -99,3 +99,18 @@ def test_bad_reference_steps_is_a_diagnostic():
     bench.add_arguments(parser)
     with pytest.raises(bench.SmcheckError, match="multiple of 64"):
         bench.settings_from_args(parser.parse_args(["--reference-steps", "100"]))
+
+
+def test_bench_ends_with_a_verdict_and_fails_on_its_criteria():
+    from smcheck.tools.bench import bench_problems, summary_text
+
+    row = {"surface": "bricks", "technique": "pom", "knob": "STEPS=8", "shader": "ps30/pom.frag", "profile": "ps_3_0",
+           "rmse": 0.01, "psnr_db": 40.0, "gpu_psnr_db": 55.0, "shipped": True, "fits": True, "slots": 80,
+           "hit_mean_texels": 0.2}
+    report = {"rows": [row]}
+    assert bench_problems(report) == []
+    assert summary_text(report, []).rstrip().splitlines()[-1].startswith("bench: PASS: 1 settings measured")
+    broken = {"rows": [{**row, "gpu_psnr_db": 31.5}, {**row, "rmse": float("nan")}, {**row, "fits": False}]}
+    problems = bench_problems(broken)
+    assert len(problems) == 3 and "31.5 dB < 40 dB" in problems[0]
+    assert summary_text(broken, problems).rstrip().splitlines()[-1].startswith("bench: FAIL: 3 of the bench's criteria")

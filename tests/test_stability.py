@@ -179,3 +179,12 @@ def test_cli_writes_json_and_exit_codes(capsys):
     assert {c["case"] for c in report["cases"]} >= {"ambient=NaN", "lightColor=+Inf"}
     assert _cli(["--quads", "0"]) == 2
     assert _cli(["--family", "sideways"]) == 2
+
+
+def test_cli_ends_with_a_summary_and_a_verdict(capsys):
+    assert _cli(["--shader", "normal_map", "--family", "uniform", "--quads", "2"]) == 0
+    out = capsys.readouterr().out.strip().splitlines()
+    assert out[-1].startswith("stress: PASS: every documented guarantee holds over")
+    assert out[0].startswith("shader") and max(len(line) for line in out) < 160
+    assert _cli(["--shader", "normal_map", "--family", "uniform", "--quads", "2", "--all"]) == 0
+    assert len(capsys.readouterr().out.splitlines()) > len(out)

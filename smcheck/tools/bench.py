@@ -620,7 +620,49 @@ def main_bench(args: argparse.Namespace) -> int:
     if args.plots:
         for path in write_plots(report, Path(args.plots)):
             print(f"wrote {path}")
-    return 0
+    problems = bench_problems(report)
+    print(summary_text(report, problems), end="")
+    return 1 if problems else 0
+
+
+#: The interpreter must draw what the GPU draws for every setting it times (docs/benchmarks.md).
+MIN_GPU_AGREEMENT_DB = 40.0
+
+
+def bench_problems(report: dict) -> list[str]:
+    """The bench's own criteria, one line per broken one (empty: all hold): every setting gives a
+    finite error, the interpreter agrees with the GPU to MIN_GPU_AGREEMENT_DB where both ran, and
+    every shipped setting fits its profile."""
+    problems = []
+    for row in report["rows"]:
+        where = f"{row['surface']} {row['technique']} {row['knob']} ({row['shader']}, {row['profile']})"
+        if row["rmse"] is None or not math.isfinite(row["rmse"]):
+            problems.append(f"{where}: error against the reference is not finite")
+        agreement = row.get("gpu_psnr_db")
+        if agreement is not None and agreement < MIN_GPU_AGREEMENT_DB:
+            problems.append(f"{where}: interpreter vs GPU {agreement:.1f} dB < {MIN_GPU_AGREEMENT_DB:g} dB")
+        if row["shipped"] and not row["fits"]:
+            problems.append(f"{where}: the shipped setting does not fit {row['profile']}")
+    return problems
+
+
+def summary_text(report: dict, problems: list[str]) -> str:
+    """The closing lines: each technique's shipped setting, then the verdict."""
+    lines = ["", "shipped settings (surface, technique: slots, PSNR against the reference, hit error):"]
+    for row in report["rows"]:
+        if row["shipped"]:
+            hit = "-" if row["hit_mean_texels"] is None else f"{row['hit_mean_texels']:.2f} texels"
+            psnr = "-" if row["psnr_db"] is None else f"{row['psnr_db']:.1f} dB"
+            lines.append(f"  {row['surface']}, {row['technique']}: {row['slots']} slots ({row['profile']}), {psnr}, {hit}")
+    lines += [f"bench: failed: {line}" for line in problems]
+    settings = len(report["rows"])
+    if problems:
+        lines.append(f"bench: FAIL: {len(problems)} of the bench's criteria broken over {settings} settings "
+                     "(docs/benchmarks.md, 'Criteria')")
+    else:
+        lines.append(f"bench: PASS: {settings} settings measured; every error finite, the interpreter within "
+                     f"{MIN_GPU_AGREEMENT_DB:g} dB of the GPU where timed, every shipped setting fits")
+    return "\n".join(lines) + "\n"
 
 
 def _run_with_progress(settings: Settings, use_rich: bool) -> dict:

@@ -817,6 +817,44 @@ def summary(results: Sequence[CaseResult]) -> dict:
     return out
 
 
+def print_summary(results: Sequence[CaseResult], report: dict, stream=None) -> None:
+    """Per shader, one line: the worst valid-view error per mode and the NaN/Inf lanes; then the
+    named failure modes with how many cases show each, the broken guarantees, and a verdict line.
+    The per-case table is ``--all`` (or ``--json``)."""
+    stream = stream or sys.stdout
+    header = ["shader", *(f"max err {m}" for m in MODES), "over 1/255 (worst)", "NaN/Inf lanes valid/invalid"]
+    rows = []
+    for shader, modes in report["summary"].items():
+        worst_share = max((m["view_over_1_255"] for m in modes.values()), default=0.0)
+        valid = sum(m["valid_nonfinite"] for m in modes.values())
+        invalid = sum(m["invalid_nonfinite"] for m in modes.values())
+        rows.append([shader, *(_cell(modes[m]["view_max_error"]) if m in modes else "-" for m in MODES),
+                     f"{worst_share:.1%}", f"{valid}/{invalid}"])
+    widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]
+    for row in [header, *rows]:
+        print("  ".join(str(c).ljust(w) for c, w in zip(row, widths)).rstrip(), file=stream)
+    modes_seen: dict[str, int] = {}
+    for r in results:
+        if r.failure_mode and r.failure_mode != "stable":
+            modes_seen[r.failure_mode] = modes_seen.get(r.failure_mode, 0) + 1
+    if modes_seen:
+        print("\nnamed failure modes (cases; docs/stability.md explains each, --all lists them):", file=stream)
+        for name, count in sorted(modes_seen.items(), key=lambda kv: -kv[1]):
+            print(f"  {count:5d}  {name}", file=stream)
+    violations = report["violations"]
+    for line in violations[:10]:
+        print(f"stress: violated: {line}", file=stream)
+    if len(violations) > 10:
+        print(f"stress: ... and {len(violations) - 10} more (--json has them all)", file=stream)
+    shaders = len(report["summary"])
+    if violations:
+        print(f"\nstress: FAIL: {len(violations)} documented guarantee(s) broken over {shaders} shaders and "
+              f"{len(results)} cases (docs/stability.md, 'Guarantees')", file=stream)
+    else:
+        print(f"\nstress: PASS: every documented guarantee holds over {shaders} shaders and {len(results)} cases "
+              f"(no NaN/Inf for valid inputs, precision bounds of docs/stability.md)", file=stream)
+
+
 def report_json(results: Sequence[CaseResult]) -> dict:
     return {"reference": REFERENCE, "modes": list(MODES), "bounds": BOUNDS,
             "summary": summary(results), "violations": bound_violations(results),
@@ -937,9 +975,9 @@ def main(args) -> int:
 
             replace_files([(Path(args.json), text_writer(text + "\n"))])
     if not to_stdout:
-        print_table(results, show_stable=args.all)
-        for line in report["violations"]:
-            print(f"stress: violated: {line}", file=sys.stderr)
+        if args.all:
+            print_table(results, show_stable=True)
+        print_summary(results, report)
     if args.plots:
         for path in write_plots(results, Path(args.plots)):
             print(f"wrote {path}", file=sys.stderr)
