@@ -40,7 +40,6 @@ def test_microsoft_cost_differences_between_validator_and_comment_line():
     assert (p30.cost("texldd").tex, p30.cost("texldd").alu, p30.cost("texldl").tex) == (1, 2, 2)
     assert p30.cost("if").slots + p30.cost("endif").slots == 4
     assert p30.cost("loop").slots + p30.cost("endloop").slots == 5
-    assert p20.per_component == {"rcp", "rsq", "exp", "log", "pow", "sincos"}
     assert get_profile("ps_2_b").costs == p20.costs  # inherits the ps_2_0 table
 
 
@@ -108,7 +107,8 @@ def _load_edited(tmp_path: Path, which: str, old: str, new: str) -> None:
         ("costs", r'^base = "ps_2_0"', 'base = "ps_9_9"', "[ps_2_a].base", "unknown profile"),
         ("costs", r"^lrp = 1 ", "lrp = true ", "[ps_3_0.ops].lrp", "expected a non-negative integer"),
         ("costs", r"^abs_modifier = true", "abs_modifier = 1", "[ps_3_0.rules].abs_modifier", "expected true or false"),
-        ("costs", r"^per_component = \[", 'per_component = ["rcpp", ', "per_component", "unknown op 'rcpp'"),
+        # costs only: an op fact in costs.toml is refused (it is a field of OpDef)
+        ("costs", r"^\[ps_2_0\]\n", 'per_component = ["rcp"]\n[ps_2_0]\n', "[per_component]", "unknown profile"),
     ],
 )
 def test_bad_data_names_file_and_key(tmp_path, which, old, new, key, problem):

@@ -115,7 +115,6 @@ TEMPLATES: dict[str, Template] = {
 CUBE_PROJECTION = T("texture({sampler}, {0}.xyz / {0}.w)")  # GLSL has no textureProj for cube maps
 del T
 
-STATEMENT_OPS = frozenset({"store", "output", "texkill"})  # templates that are whole statements
 
 
 def emit_glsl(program: ir.Program) -> str:
@@ -324,7 +323,7 @@ class _Emitter:
         if inst.op == "texldp" and inst.attrs.get("dim") == "cube":
             template = CUBE_PROJECTION
         text = template.text(width).format(*args, **fields)
-        if inst.op in STATEMENT_OPS:
+        if OPS[inst.op].statement:  # its template is a whole statement
             return text
         if inst.sat:  # saturate(NaN) = 0: GLSL's clamp maps NaN to 0 on llvmpipe (tested per op)
             text = f"clamp({text}, 0.0, 1.0)"

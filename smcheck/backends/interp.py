@@ -53,7 +53,6 @@ from smcheck.backends.precision import PrecisionMode, precision_mode
 
 TILE_LANES = 16384
 BACKENDS = ("numpy", "numba")
-TRANSCENDENTAL_OPS = frozenset({"exp", "log", "pow", "sincos"})  # evaluated in float64, see alu()
 COMPACT_BELOW = 0.5  # a loop re-gathers its frame when fewer than this share of quads still run
 
 # per-lane status codes while a block runs
@@ -260,7 +259,7 @@ class _Compiler:
 
     def alu(self, inst: ir.Inst, evaluate):
         readers = [self.reader(s) for s in inst.args]
-        if inst.op in TRANSCENDENTAL_OPS and self.dtype == np.float32:
+        if OPS[inst.op].transcendental and self.dtype == np.float32:
             # numpy's float32 exp2/log2/sin/cos/power are not correctly rounded (and differ from
             # libm); float64 rounded once is, almost always, so every backend agrees bit for bit
             readers = [_widened(r) for r in readers]

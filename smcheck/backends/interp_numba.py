@@ -39,8 +39,6 @@ from smcheck.ir.ops import FLT_MAX, OPS, TEXTURE_OPS
 from smcheck.backends.sampler import NONFINITE_TEXEL_LIMIT
 
 _F32 = np.float32
-_DERIVATIVE_OPS = frozenset({"dsx", "dsy"})
-_IMPLICIT_LOD_OPS = frozenset({"texld", "texldb", "texldp"})
 _WRAP_CODE = {"repeat": 0, "clamp": 1, "mirror": 2}
 QUADS_PER_TASK = 256  # quads per prange task: small enough to balance two threads
 _KERNELS: dict[str, object] = {}  # generated source -> compiled kernel (one compile per program)
@@ -84,9 +82,10 @@ def unsupported(program: ir.Program, mode, samplers: Mapping[str, object], quad:
 
 
 def _needs_quad(inst: ir.Inst, samplers) -> bool:
-    if inst.op in _DERIVATIVE_OPS:
-        return True
-    return inst.op in _IMPLICIT_LOD_OPS and samplers[inst.attrs["sampler"]].mipmapped
+    op = OPS.get(inst.op)
+    if op is None:  # "discard", which the numpy backend treats as texkill
+        return False
+    return op.derivative or op.implicit_lod and samplers[inst.attrs["sampler"]].mipmapped
 
 
 def _quad_ops_at_top(program: ir.Program, samplers) -> bool:
@@ -546,7 +545,7 @@ class _Generator:
             return
         if op in TEXTURE_OPS:
             exprs = self.texture(inst, lane, depth)
-        elif op in _DERIVATIVE_OPS:
+        elif OPS[op].derivative:
             exprs = self.derivative(inst, lane)
         else:
             exprs = self.alu(inst, lane, depth)

@@ -8,7 +8,7 @@ attribution of the slots.  :func:`fits` compares counts with the profile's limit
 
 What a compiler does that the IR does not show, and the counter therefore adds (docs/cost-model.md):
 
-* scalar ops (``per_component`` in costs.toml) are paid once per component they compute;
+* scalar ops (``OpDef.per_component``) are paid once per component they compute;
 * ``If`` / ``Loop`` / ``Break`` are charged as if/else/endif, loop/endloop, break or break_comp;
   a compare that only feeds a branch folds into if_comp / break_comp where the profile allows;
 * a source the back end must ``mov`` (an output, store or ``vec`` of an input, uniform, literal
@@ -39,11 +39,8 @@ from smcheck.d3d9.profiles import Cost, Profile, get_profile
 from smcheck.ir.ops import COMPARE_OPS, OPS, TEXTURE_OPS
 from smcheck.d3d9.regalloc import allocate
 
-TEXTURE_READS = TEXTURE_OPS | {"texkill"}  # the ops D3D's dependent-read rule applies to
-GRADIENT_OPS = frozenset({"dsx", "dsy", "texldd"})
-PACKED_LOD_OPS = frozenset({"texldb", "texldl"})  # bias / lod travels in coordinate .w
-COPY_FREE_PRODUCERS = frozenset({"input", "uniform", "load"})  # results a mov must copy
-PLUMBING_OPS = frozenset({"input", "uniform", "load", "store", "output", "vec"})
+# the ops D3D's dependent-read rule applies to: texture fetches and texkill
+TEXTURE_READS = frozenset(name for name, op in OPS.items() if op.budget == "tex")
 LOOP_ORDER_PASSES = 256  # dependent-order fixpoint bound for loops that are not unrolled
 
 
@@ -225,10 +222,9 @@ class _SlotCounter:
         slots.add(self.profile.cost("copy"), self._copies(inst) + self._constant_port_copies(inst))
         slots.add(self.profile.cost("abs"), self._abs_instructions(inst.args))
         slots.add(self.profile.cost("cmp"), self._dynamic_index_selects(inst))
-        if inst.op in GRADIENT_OPS:
-            self.features.append(FeatureUse("gradients", inst.span))
-        elif inst.op == "texldl":
-            self.features.append(FeatureUse("texldl", inst.span))
+        feature = OPS[inst.op].feature
+        if feature is not None:
+            self.features.append(FeatureUse(feature, inst.span))
         self._charge(inst.span, slots)
         self.inst_slots[id(inst)] = slots.total
         return slots
@@ -315,13 +311,13 @@ class _SlotCounter:
 
     # -- helpers
     def _multiplicity(self, inst: ir.Inst) -> int:
-        if inst.op not in self.profile.per_component:
+        if not OPS[inst.op].per_component:
             return 1
         return max([1, *(len(set(a.components)) for a in inst.args)])
 
     def _copies(self, inst: ir.Inst) -> int:
         """The movs the back end adds to bring sources where the instruction needs them."""
-        if inst.op in PACKED_LOD_OPS and len(inst.args) > 1:
+        if OPS[inst.op].lod_in_w and len(inst.args) > 1:
             return 1
         if inst.op == "store" and inst.attrs.get("local") in self.const_tables:
             return 0  # the table lives in def registers that its select chain reads
@@ -425,7 +421,7 @@ class _SlotCounter:
         r0.w, c1.x`` in every such listing of tests/golden/refcompile, ps_2_0 and ps_3_0 alike).
         The literals of one instruction share a ``def`` register, so they count as one.
         """
-        if inst.op in PLUMBING_OPS or OPS[inst.op].budget != "alu":
+        if OPS[inst.op].budget != "alu":  # plumbing and texture reads read no c# of their own
             return 0
         registers = set()
         for src in inst.args:
@@ -442,7 +438,7 @@ class _SlotCounter:
         if isinstance(src.ref, ir.Const):
             return False
         producer = self.producers.get(src.ref)
-        return producer is not None and producer.op not in COPY_FREE_PRODUCERS
+        return producer is not None and OPS[producer.op].computed
 
     def _abs_instructions(self, srcs: Iterable[ir.Src]) -> int:
         if self.profile.rules.abs_modifier:
@@ -763,7 +759,7 @@ class _OrderWalker:
 
     def raw_interpolant(self, inst: ir.Inst) -> bool:
         """D3D's 0th order: the coordinate is a t# register as interpolated (no math, no swizzle)."""
-        if not inst.args or (inst.op in PACKED_LOD_OPS and len(inst.args) > 1):
+        if not inst.args or (OPS[inst.op].lod_in_w and len(inst.args) > 1):
             return False
         coord = inst.args[0]
         producer = self.producers.get(coord.ref) if isinstance(coord.ref, ir.Value) else None

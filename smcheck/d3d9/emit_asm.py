@@ -30,7 +30,7 @@ from smcheck.ir import nodes as ir
 from smcheck.d3d9.cost import count, hardware_counter_items
 from smcheck.diagnostics import SmcheckError, Span
 from smcheck.ir.nodes import Const, Inst, Src, Value
-from smcheck.ir.ops import OPS, TEXTURE_OPS
+from smcheck.ir.ops import COMPARE_OPS, OPS, TEXTURE_OPS
 from smcheck.d3d9.profiles import Profile, get_profile
 from smcheck.d3d9.regalloc import LiveRange, live_ranges
 from smcheck.d3d9.scene_budget import sampled_names
@@ -42,15 +42,6 @@ SM2_SWIZZLES = ((0, 1, 2, 3), (1, 2, 0, 3), (2, 0, 1, 3), (3, 2, 1, 0),
 SINCOS_CONSTS = ((-1.5500992e-06, -2.1701389e-05, 0.0026041667, 0.00026041668),
                  (-0.020833334, -0.125, 1.0, 0.5))  # D3DSINCOSCONST1 / 2 (SM2 sincos only)
 
-COMPONENTWISE = frozenset({"mov", "add", "mul", "mad", "min", "max", "cmp", "lrp", "frc", "abs", "dsx", "dsy"})
-SCALAR = frozenset(name for name, op in OPS.items() if op.per_component)  # rcp rsq exp log pow
-DOTS = {"dp3": 3, "dp4": 4, "dp2add": 2}
-FIXED_LAYOUT = TEXTURE_OPS | {"nrm", "crs", "sincos"}  # results that sit at their own components
-COMPARES = {"slt": "lt", "sge": "ge", "seq": "eq", "sne": "ne"}
-NOT_TEMPS = frozenset({"input", "uniform"})
-# producers that cannot write a local's or an output's register in place: plumbing, and expansions
-# that read back their own destination (compares) or clobber it (SM2 sincos)
-NOT_COALESCED = NOT_TEMPS | {"load", "vec", "sincos"} | frozenset(COMPARES)
 SAMPLER_DCL = {"2d": "dcl_2d", "cube": "dcl_cube", "3d": "dcl_volume"}
 OUTPUT_REG = {"color0": "oC0", "color1": "oC1", "color2": "oC2", "color3": "oC3", "depth": "oDepth"}
 REP_MAX = 255
@@ -191,7 +182,7 @@ class _Layout:
             producer = self.facts.producer.get(value)
             single = len(self.facts.uses.get(value, [])) == 1
             identity = src.swizzle is None and not src.neg and not src.abs
-            writable = producer is not None and producer.op not in NOT_COALESCED
+            writable = producer is not None and OPS[producer.op].writes_in_place
             width_ok = inst.attrs.get("target") != "depth" and value.width == 4
             if single and identity and writable and width_ok and value in ranges and inst.attrs["target"] in OUTPUT_REG:
                 self.direct_output[value] = OUTPUT_REG[inst.attrs["target"]]
@@ -206,7 +197,7 @@ class _Layout:
             if local.array or local.width > 4 or value not in ranges or value in self.coalesced:
                 continue
             producer = self.facts.producer.get(value)
-            if producer is None or producer.op in NOT_COALESCED:
+            if producer is None or not OPS[producer.op].writes_in_place:
                 continue
             if src.neg or src.abs or self.facts.block_of.get(id(producer)) != self.facts.block_of.get(id(inst)):
                 continue
@@ -219,7 +210,7 @@ class _Layout:
             else:
                 if not set(_read_comps(value, self.facts)) <= set(mapping):
                     continue
-                if producer.op in FIXED_LAYOUT and any(c != m for c, m in mapping.items()):
+                if OPS[producer.op].fixed_layout and any(c != m for c, m in mapping.items()):
                     continue
                 if self.full and producer.op in TEXTURE_OPS:
                     continue
@@ -242,7 +233,7 @@ class _Layout:
                     continue
                 producer = self.facts.producer.get(value)
                 uses = self.facts.uses.get(value, [])
-                if producer is None or producer.op in NOT_COALESCED or producer.op in FIXED_LAYOUT:
+                if producer is None or not OPS[producer.op].writes_in_place or OPS[producer.op].fixed_layout:
                     continue
                 if src.neg or src.abs or len(uses) != 1 or len(set(src.components)) != src.width:
                     continue
@@ -265,7 +256,7 @@ class _Layout:
         if isinstance(owner, Value):
             producer = self.facts.producer[owner]
             read = _read_comps(owner, self.facts)
-            fixed = producer.op in FIXED_LAYOUT
+            fixed = OPS[producer.op].fixed_layout
             clobber = set(range(4)) if (self.full and producer.op in TEXTURE_OPS) else set()
             if producer.op == "sincos" and self.profile.shader_model == 2:
                 clobber = {0, 1, 2}  # the SM2 macro overwrites .z and the unwritten of .x/.y
@@ -283,9 +274,9 @@ class _Layout:
             self.local_at[owner] = (reg, comps)
 
     def _source_registers(self, producer: Inst) -> set[int]:
-        """Registers ``producer``'s result must not share (nrm, crs, sincos sources; pow's 2nd; lrp's 1st / 3rd)."""
-        srcs = {"nrm": producer.args, "crs": producer.args, "pow": producer.args[1:2],
-                "lrp": producer.args[0:1] + producer.args[2:3], "sincos": producer.args}.get(producer.op, ())
+        """Registers ``producer``'s result must not share (``OpDef.dst_not_src``: nrm, crs, sincos
+        sources; pow's 2nd; lrp's 1st / 3rd)."""
+        srcs = [producer.args[i] for i in OPS[producer.op].dst_not_src]
         regs = set()
         for src in srcs:
             if isinstance(src.ref, Value) and src.ref in self.value_at:
@@ -448,7 +439,7 @@ class _Emitter:
         for item in ir.walk(self.program.body):
             srcs = item.args if isinstance(item, Inst) else ((item.cond,) if isinstance(item, ir.If) else ())
             values = {_key(v) for s in srcs if isinstance(s.ref, Const) for v in _values(s)}
-            if isinstance(item, Inst) and item.op in COMPARES and id(item.result) not in self.branch_only:
+            if isinstance(item, Inst) and item.op in COMPARE_OPS and id(item.result) not in self.branch_only:
                 values |= {0.0, 1.0}
             if isinstance(item, Inst) and item.op == "input" and self.sm3 and \
                     self.program.inputs[item.attrs["name"]].builtin == "front_facing":
@@ -567,7 +558,7 @@ class _Emitter:
         if isinstance(ref, Value) and id(ref) in self.branch_only:
             compare = self.facts.producer[ref]
             a, b = (self.scalar_operand(s) for s in compare.args)
-            return f"{keyword}_{COMPARES[compare.op]} {self.fmt(a, (0,))}, {self.fmt(b, (0,))}"
+            return f"{keyword}_{OPS[compare.op].compare} {self.fmt(a, (0,))}, {self.fmt(b, (0,))}"
         x = self.scalar_operand(Src(ref, cond.swizzle))
         return f"{keyword}_ne {self.fmt(x, (0,))}, {self.fmt(_negated(x), (0,))}"
 
@@ -715,41 +706,28 @@ class _Emitter:
     # -- instructions
     def inst(self, inst: Inst) -> None:
         op = inst.op
-        if op in ("input", "uniform", "load"):
+        encoding = OPS[op].encoding
+        if encoding == "register":  # the value already sits in its register
             return
         if inst.result is not None and id(inst.result) in self.branch_only:
             return  # folded into if_comp / break_comp
-        if op == "store":
-            return self.store(inst)
-        if op == "output":
-            return self.output(inst)
-        if op == "texkill":
-            return self.texkill(inst)
+        if encoding in ("store", "output", "kill"):
+            return {"store": self.store, "output": self.output, "kill": self.texkill}[encoding](inst)
         if not _read_comps(inst.result, self.facts) and inst.result not in self.layout.direct_output:
             return
         reg, dst = self.destination(inst)
         live = [(k, d) for k, d in enumerate(dst) if d >= 0]
         if not live:
             return
-        if op in COMPONENTWISE:
+        if encoding == "componentwise":
             srcs = tuple(self.source(a, dst) for a in inst.args)
             self.componentwise(op, srcs, reg, dst, inst=inst)
-        elif op in COMPARES:
-            self.compare(inst, reg, dst)
-        elif op in SCALAR:
-            self.scalar(inst, reg, dst)
-        elif op in DOTS:
-            self.dot(inst, reg, dst)
-        elif op in ("nrm", "crs"):
-            self.fixed3(inst, reg, dst)
-        elif op == "sincos":
-            self.sincos(inst, reg, dst)
-        elif op in TEXTURE_OPS:
-            self.texture(inst, reg, dst)
-        elif op == "vec":
-            self.vec(inst, reg, dst)
-        else:
-            raise self.fail(inst.span, f"no instruction for IR op `{op}`")
+            return
+        encoder = {"compare": self.compare, "scalar": self.scalar, "dot": self.dot, "fixed3": self.fixed3,
+                   "sincos": self.sincos, "texture": self.texture, "vec": self.vec}.get(encoding)
+        if encoder is None:
+            raise self.fail(inst.span, f"no instruction for IR op `{op}` (encoding {encoding})")
+        encoder(inst, reg, dst)
 
     def mods(self, inst: Inst | None) -> str:
         if inst is None:
@@ -860,7 +838,7 @@ class _Emitter:
             self.out(f"{inst.op}{self.mods(inst)} {reg}.{XYZW[d]}, {', '.join(parts)}")
 
     def dot(self, inst: Inst, reg: str, dst: tuple[int, ...]) -> None:
-        width = DOTS[inst.op]
+        width = OPS[inst.op].src_widths[0]  # the components dp2add / dp3 / dp4 multiply
         srcs = [self.source(a, tuple(range(a.width))) for a in inst.args]
         ident = tuple(range(width))
         srcs[:2] = [s if self.legal_swizzle(s, ident[: len(s.comps)] if len(s.comps) > 1 else (0,))
@@ -961,7 +939,7 @@ class _Emitter:
                 continue  # its producer wrote these components already
             src = Src(a.ref, tuple(c for c, d in zip(a.components, comps) if d >= 0), a.neg, a.abs)
             op = self.source(src, live)
-            computed = isinstance(a.ref, Value) and self.facts.producer[a.ref].op not in ("input", "uniform", "load")
+            computed = isinstance(a.ref, Value) and OPS[self.facts.producer[a.ref].op].computed
             is_literal = isinstance(a.ref, Const)
             legal = "vec of a computed value" if computed or (is_literal and literal_done) else None
             literal_done |= is_literal
@@ -980,7 +958,7 @@ class _Emitter:
         mask = inst.attrs.get("mask") or tuple(range(local.width))
         dst = tuple(comps[m] for m in mask)
         computed = isinstance(src.ref, Value) and self.facts.producer.get(src.ref) is not None and \
-            self.facts.producer[src.ref].op not in ("input", "uniform", "load")
+            OPS[self.facts.producer[src.ref].op].computed
         self.componentwise("mov", (self.source(src, dst),), f"r{reg}", dst,
                            legal="store of a computed value" if computed else None)
 
@@ -992,7 +970,7 @@ class _Emitter:
         if target is None:
             raise self.fail(inst.span, f"output {inst.attrs['target']} has no register (D3D9 has oC0-oC3, oDepth)")
         op = self.source(src, tuple(range(src.width)))
-        computed = isinstance(src.ref, Value) and self.facts.producer[src.ref].op not in ("input", "uniform", "load")
+        computed = isinstance(src.ref, Value) and OPS[self.facts.producer[src.ref].op].computed
         extra = "output of a value read elsewhere" if self.sm3 and computed else None
         if target == "oDepth":
             self.out(f"mov {target}, {self.fmt(op, (0,), (op.at(0),) * 4)}", legal=extra)
@@ -1105,7 +1083,7 @@ def _hazard_free_order(live, srcs, reg):
 
 def _branch_only_compares(body: ir.Block) -> set[int]:
     """ids of compare results read only by If conditions (if_comp / break_comp take the operands)."""
-    compares = {id(i.result) for i in ir.instructions(body) if i.op in COMPARES and i.result is not None}
+    compares = {id(i.result) for i in ir.instructions(body) if i.op in COMPARE_OPS and i.result is not None}
     read_elsewhere = {id(a.ref) for i in ir.instructions(body) for a in i.args}
     as_condition = {id(item.cond.ref) for item in ir.walk(body) if isinstance(item, ir.If)}
     return (compares & as_condition) - read_elsewhere

@@ -119,7 +119,6 @@ class Profile:
     costs: Mapping[str, Cost]
     rules: Rules
     counts: str  # which Microsoft number the costs reproduce: 'validator' | 'comment'
-    per_component: frozenset[str]
 
     def cost(self, op: str) -> Cost:
         return self.costs[op]
@@ -184,14 +183,12 @@ def load_profiles(
     cost_data = _read_toml(costs_file)
     profile_names = _names_in(limit_data, profiles_file)
     _default_in(limit_data, profiles_file)
-    per_component = _per_component(cost_data, costs_file, ops)
-    _expect_same_profiles({k: v for k, v in cost_data.items() if k != "per_component"}, costs_file, profile_names)
+    _expect_same_profiles(cost_data, costs_file, profile_names)  # costs only: op facts live in OpDef
     profiles = {}
     for name in profile_names:
         facts, limits = _limits(limit_data[name], profiles_file, name)
         counts, rules, costs = _costs(cost_data, costs_file, name, ops, profile_names)
-        profiles[name] = Profile(name, **facts, limits=limits, costs=costs, rules=rules, counts=counts,
-                                 per_component=per_component)
+        profiles[name] = Profile(name, **facts, limits=limits, costs=costs, rules=rules, counts=counts)
     return profiles
 
 
@@ -289,16 +286,6 @@ def _limit_value(value: Any, type_name: str, path: Path | str, where: str) -> An
     if value < 0:
         raise ProfileDataError(path, where, f"must not be negative, got {value}")
     return value
-
-
-def _per_component(data: Mapping[str, Any], path: Path | str, ops: frozenset[str]) -> frozenset[str]:
-    names = data.get("per_component", [])
-    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
-        raise ProfileDataError(path, "per_component", "expected a list of op names")
-    for name in names:
-        if name not in ops:
-            raise ProfileDataError(path, "per_component", f"unknown op '{name}'")
-    return frozenset(names)
 
 
 def _costs(

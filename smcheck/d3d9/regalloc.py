@@ -32,9 +32,7 @@ from dataclasses import dataclass, field
 from typing import Iterable, Union
 
 from smcheck.ir import nodes as ir
-from smcheck.ir.ops import TEXTURE_OPS
-
-NOT_TEMPS = frozenset({"input", "uniform"})  # t#/v# and c# registers
+from smcheck.ir.ops import OPS, TEXTURE_OPS
 
 Slot = Union[ir.Value, ir.Local, tuple]  # (Local, element, first component) for arrays / wide locals
 
@@ -162,7 +160,7 @@ def _read(src: ir.Src, n: _Numbering, open_loops: tuple[int, ...]) -> None:
 
 def _value_range(value: ir.Value, n: _Numbering, texture_write_full: bool) -> LiveRange | None:
     start, inst = n.defs[value]
-    if inst.op in NOT_TEMPS:
+    if not OPS[inst.op].needs_temp:  # inputs and uniforms stay in t#/v# and c#
         return None
     uses = n.uses.get(value)
     if not uses:
@@ -241,7 +239,7 @@ class StraightLineTemps:
                 self._locals.setdefault(local, []).append((inst, 1 if is_store else 0))
                 if inst.result is not None and not is_store:
                     alias[inst.result] = local
-            elif inst.result is not None and inst.op not in NOT_TEMPS:
+            elif inst.result is not None and OPS[inst.op].needs_temp:
                 defined.append(inst)
             if texture_write_full and inst.op in TEXTURE_OPS and inst.args and isinstance(inst.args[0].ref, ir.Value):
                 coordinates.add(inst.args[0].ref)

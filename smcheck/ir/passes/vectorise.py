@@ -8,7 +8,8 @@ offsets one ``mad r2, r1, c2.xxyy, v0.xyxy``::
     %6:2 = mad %5, (1.38, 1.38), %1          ->   %6:4 = mad %5.xyxy, (1.38, 1.38, 3.23, 3.23), %1.xyxy
     %13:2 = mad %5, (3.23, 3.23), %1              (readers of the old %13 read %6.zw)
 
-Two instructions pack when they have the same op and ``_sat``, and at every operand position
+Two instructions pack when they have the same op, one that ``OpDef.packable`` says packs (the
+componentwise ALU ops), and the same ``_sat``, and at every operand position
 either both read literals (the packed literal concatenates them) or both read the same Value with
 the same modifiers (the packed swizzle concatenates theirs).  They must sit in the same block, and
 the packed instruction takes the second one's place when nothing between them reads the first, or
@@ -22,10 +23,10 @@ from __future__ import annotations
 
 from smcheck.ir import nodes as ir
 from smcheck.ir.nodes import Block, If, Inst, Loop, Src, Value
+from smcheck.ir.ops import OPS
 from smcheck.ir.passes.util import PassContext, blocks, const_src, const_values, new_inst, substitute, widen
 
 NAME = "vectorise"
-PACKABLE = {"add", "mul", "mad", "min", "max", "cmp", "lrp", "frc", "abs", "mov"}
 WINDOW = 48  # how far ahead a partner is looked for
 
 
@@ -78,7 +79,7 @@ def _shift(src: Src, packed: Value, offset: int) -> Src:
 
 
 def _candidate(item) -> bool:
-    return isinstance(item, Inst) and item.op in PACKABLE and item.result is not None and item.result.width < 4
+    return isinstance(item, Inst) and OPS[item.op].packable and item.result is not None and item.result.width < 4
 
 
 def _pack(a: Inst, b) -> Inst | None:
