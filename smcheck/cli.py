@@ -204,8 +204,15 @@ def planned_outputs(args: argparse.Namespace, names: Sequence[str]) -> dict[str,
             raise UsageError(f"--{name.replace('_', '-')}: expected a file name, got an empty string")
         path = Path(value)
         check_writable(path, value)
+        wanted = OUTPUT_SUFFIXES.get(name)
+        if wanted is not None and path.suffix.lower() != wanted:
+            raise UsageError(f"--{name.replace('_', '-')} {value}: expected a {wanted} file name")
         outputs[name] = path
     return outputs
+
+
+#: The file type each output option writes (checked before any work is done).
+OUTPUT_SUFFIXES = {"output": ".png", "heatmap": ".png", "diff": ".png", "npy": ".npy", "json": ".json"}
 
 
 def nanmean(values) -> float:
@@ -283,6 +290,33 @@ def image_from_spec(spec: str, defines: dict[str, str]):
     return load_npy(spec)
 
 
+#: The largest image ``compare`` reads from an .npy file: 8192 x 8192 RGBA float32 (1 GiB).
+MAX_NPY_BYTES = 8192 * 8192 * 4 * 4
+
+
+def _check_npy_header(path: str) -> None:
+    """Read only the header: a malformed one, or one whose array would not fit in memory, is a
+    clear error before numpy allocates anything."""
+    import numpy as np
+
+    try:
+        with open(path, "rb") as f:
+            if f.read(4) == b"PK\x03\x04":  # an .npz archive: np.load says so below
+                return
+            f.seek(0)
+            version = np.lib.format.read_magic(f)
+            read = np.lib.format.read_array_header_1_0 if version == (1, 0) else np.lib.format.read_array_header_2_0
+            shape, _, dtype = read(f, max_header_size=10_000)
+    except Exception as exc:  # numpy raises ValueError, SyntaxError, TokenError, ... for a bad header
+        raise FileError(f"{path}: not a readable .npy file (bad header: {type(exc).__name__})") from None
+    size = dtype.itemsize
+    for n in shape:
+        size *= n
+    if size > MAX_NPY_BYTES:
+        raise FileError(f"{path}: the array {tuple(shape)} {dtype} would need {size / 2**30:.1f} GiB; "
+                        f"compare reads images up to {MAX_NPY_BYTES / 2**30:.0f} GiB")
+
+
 def load_npy(path: str):
     import numpy as np
 
@@ -290,6 +324,7 @@ def load_npy(path: str):
         raise FileError(f"{path}: is a folder, expected an .npy file")
     if not Path(path).is_file():
         raise FileError(f"{path}: no such file (expected run:SCENE, render:SCENE[@SHADER] or an .npy file)")
+    _check_npy_header(path)
     try:
         image = np.load(path, allow_pickle=False)  # never unpickle a file someone handed us
     except (ValueError, OSError, EOFError) as exc:
@@ -490,6 +525,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_ir)
 
     p = sub.add_parser("run", help="run a scene's shader in the CPU interpreter with D3D9 semantics")
+    p.add_argument("--max-pixels", type=int, metavar="N", help="allow scenes with more pixels than the default limit (2048x4096; about 150 bytes each in the interpreter)")
     p.add_argument("scene", metavar="SCENE", help="scene file (.toml)")
     p.add_argument("-o", "--output", metavar="PNG", help="write the image as PNG")
     p.add_argument("--npy", metavar="NPY", help="write float32 RGBA (H, W, 4), NaN off the quad")
@@ -503,6 +539,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("render", help="render a scene with OpenGL (moderngl, headless EGL)")
+    p.add_argument("--max-pixels", type=int, metavar="N", help="allow scenes with more pixels than the default limit (2048x4096; about 150 bytes each in the interpreter)")
     p.add_argument("scene", metavar="SCENE", help="scene file (.toml)")
     p.add_argument("-o", "--output", metavar="PNG", help="write the image as PNG")
     p.add_argument("--npy", metavar="NPY", help="write float32 RGBA (H, W, 4), NaN off the quad")
@@ -511,6 +548,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_render)
 
     p = sub.add_parser("compare", help="compare two images: run:SCENE, render:SCENE[@SHADER] or a .npy file")
+    p.add_argument("--max-pixels", type=int, metavar="N", help="allow scenes with more pixels than the default limit (2048x4096; about 150 bytes each in the interpreter)")
     p.add_argument("a", metavar="A")
     p.add_argument("b", metavar="B")
     p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
@@ -553,6 +591,17 @@ def _stress_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--all", action="store_true", help="also print the full per-case table, stable cases included")
 
 
+def _apply_limits(args: argparse.Namespace) -> None:
+    """Options that raise the resource limits of scene files (checked when a scene loads)."""
+    max_pixels = getattr(args, "max_pixels", None)
+    if max_pixels is not None:
+        if max_pixels < 1:
+            raise UsageError(f"--max-pixels {max_pixels}: expected a whole number >= 1")
+        from smcheck.scene import schema
+
+        schema.max_pixels = max_pixels
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     from smcheck.output import ascii_fallback_for_unencodable_text
 
@@ -564,6 +613,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             parser.print_usage(sys.stderr)
             print("smcheck: error: no command given (smcheck --help lists them)", file=sys.stderr)
             return EXIT_USAGE
+        _apply_limits(args)
         return args.func(args)
     except UsageError as exc:
         print(f"smcheck: error: {exc}", file=sys.stderr)

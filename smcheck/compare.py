@@ -130,4 +130,4 @@ def save_png(path: str | Path, image: np.ndarray) -> None:
             rgba[..., 1] = rgba[..., 2] = rgba[..., 0]
         rgba[..., 3] = np.where(covered, 255, 0)
         image = rgba
-    Image.fromarray(image).save(str(path))
+    Image.fromarray(image).save(str(path), format="PNG")  # the name may be a temporary one

@@ -119,7 +119,7 @@ def test_demo_writes_four_labelled_panels(tmp_path, capsys):
     (["run", "{tmp}/bad_uniform.toml"], 1, "error: uniforms.nosuch: normal_map.frag has no uniform 'nosuch'"),
     (["render", "{tmp}/bad_key.toml"], 1, "unknown key 'resolutoin'"),
     (["compare", "run:{scene}@{tmp}/missing.frag", "{tmp}/a4.npy"], 1, "no such shader file"),
-    (["demo", "--size", "3"], 1, "outside 16..2048"),
+    (["demo", "--size", "3"], 2, "--size 3: expected a panel size from 16 to 2048"),
     (["compare", "{tmp}/a4.npy", "{tmp}/a4.npy", "--tolerance", "-1"], 2, "expected a number >= 0"),
 ])
 def test_error_paths(tmp_path, scene32, capsys, argv, code, message):

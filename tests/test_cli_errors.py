@@ -171,6 +171,11 @@ SCENE_CASES = [
     ('generator = "bricks"', 'path = "trunc.png"', "'trunc.png': not a valid image"),
     ('generator = "bricks"', 'path = "missing.png"', "'missing.png': no such file"),
     ('generator = "bricks"', 'path = "folder.png"', "'folder.png': is a folder, expected an image file"),
+    ('generator = "bricks"', 'generator = "bricks"\nseed = -1', "21:1: error: textures.normalBumpMap.seed: expected an integer in 0..4294967295, got -1"),
+    ("fov_y = 45.0", "fov_y = " + "9" * 400, "10:1: error: camera.fov_y: expected a number within +-3.403e+38 (float32), got 9999999999...999999 (400 digits)"),
+    ("eye = [0.25, -1.9, 0.85]", "eye = [1e39, -1.9, 0.85]", "7:1: error: camera.eye: expected a number within +-3.403e+38 (float32), got 1e+39"),
+    ("ambient = 0.15", "ambient = " + "1" * 60, "33:1: error: uniforms.ambient: expected a number within +-3.403e+38 (float32)"),
+    ("resolution = [16, 16]", "resolution = [8192, 8192]", "4:1: error: resolution: 8192x8192 is 67.1M pixels, which would need about 9.4 GiB; scenes are limited to 8.4M pixels (--max-pixels N raises the limit)"),
 ]
 
 
@@ -238,6 +243,10 @@ def _arrays(folder: Path) -> None:
     np.savez(folder / "archive.npz", a=np.zeros((4, 4, 4), np.float32))
     (folder / "archive.npz").rename(folder / "archive.npy")
     (folder / "junk.npy").write_bytes(b"junk")
+    header = np.lib.format.header_data_from_array_1_0(np.zeros((1, 1, 4), np.float32))
+    with open(folder / "huge.npy", "wb") as f:  # a header claiming 149 GiB, and no data
+        np.lib.format.write_array_header_1_0(f, {**header, "shape": (100000, 100000, 4)})
+    (folder / "badheader.npy").write_bytes(b"\x93NUMPY\x01\x00\x16\x00{'descr': (((( }     \n")
 
 
 @pytest.mark.parametrize("a, b, expected", [
@@ -252,6 +261,8 @@ def _arrays(folder: Path) -> None:
     ("a4.npy", "a8.npy", "image sizes differ: {tmp}/a4.npy is 4x4, {tmp}/a8.npy is 8x8"),
     ("a4.npy", "nothing.npy", "nothing.npy: no such file"),
     ("a4.npy", ".", ": is a folder, expected an .npy file"),
+    ("huge.npy", "a4.npy", "huge.npy: the array (100000, 100000, 4) float32 would need 149.0 GiB; compare reads images up to 1 GiB"),
+    ("badheader.npy", "a4.npy", "badheader.npy: not a readable .npy file (bad header: "),
 ])
 def test_compare_bad_images(tmp_path, capsys, a, b, expected):
     _arrays(tmp_path)
@@ -343,6 +354,20 @@ def test_a_write_that_fails_midway_replaces_none_of_the_outputs(outputs, capsys,
     assert code == 1 and err.strip().endswith("x.npy: cannot write: No space left on device")
     assert (outputs / "keep.png").read_bytes() == b"precious"
     assert not (outputs / "x.npy").exists() and not [p for p in outputs.iterdir() if p.name.startswith(".")]
+
+
+@pytest.mark.parametrize("option, name", [("-o", "out"), ("-o", "out.jpeg"), ("--npy", "x.png"), ("--heatmap", "h")])
+def test_output_names_of_the_wrong_type_are_usage_errors_before_any_work(outputs, capsys, option, name):
+    code, out, err = smcheck(capsys, "run", scene(outputs, name="s.toml"), option, outputs / name)
+    assert code == 2 and out == "" and "expected a ." in err and not (outputs / name).exists()
+
+
+def test_max_pixels_lets_a_larger_scene_run(tmp_path, capsys):
+    path = scene(tmp_path, "resolution = [16, 16]", "resolution = [64, 32]")
+    code, _, err = smcheck(capsys, "run", path, "--max-pixels", "1000")
+    assert code == 1 and "64x32 is 0.0M pixels" in err and "limited to 0.0M pixels" in err
+    code, _, err = smcheck(capsys, "run", path, "--max-pixels", "4096")
+    assert code == 0, err
 
 
 def test_successful_run_replaces_the_file(outputs, capsys):

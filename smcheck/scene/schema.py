@@ -197,12 +197,32 @@ class _Bad(Exception):
     """A value of the wrong shape; the message completes 'KEY: ...'."""
 
 
+#: The largest magnitude a scene number may have: what a float32 uniform register can hold.
+FLOAT32_MAX = 3.4028234663852886e38
+
+
 def _number(v: Any) -> float:
     if isinstance(v, bool) or not isinstance(v, (int, float)):
         raise _Bad(f"expected a number, got {_describe(v)}")
-    if not math.isfinite(v):  # TOML allows nan and inf; no scene quantity may be either
-        raise _Bad(f"expected a finite number, got {v}")
+    _check_float32(v)
     return float(v)
+
+
+def _check_float32(v: int | float) -> None:
+    """TOML allows nan, inf and integers of any size; a scene number must fit a float32."""
+    if isinstance(v, float) and not math.isfinite(v):
+        raise _Bad(f"expected a finite number, got {v}")
+    if not _finite_float32(v):
+        raise _Bad(f"expected a number within +-{FLOAT32_MAX:.4g} (float32), got {_short(v)}")
+
+
+def _finite_float32(v: int | float) -> bool:
+    return abs(v) <= FLOAT32_MAX if isinstance(v, int) else math.isfinite(v) and abs(v) <= FLOAT32_MAX
+
+
+def _short(v: Any) -> str:
+    text = str(v)
+    return text if len(text) <= 24 else f"{text[:10]}...{text[-6:]} ({len(text)} digits)"
 
 
 def _numbers(n: int) -> Callable[[Any], tuple[float, ...]]:
@@ -236,6 +256,13 @@ def _integer(v: Any) -> int:
     return v
 
 
+def _seed(v: Any) -> int:
+    n = _integer(v)
+    if not 0 <= n < 2**32:
+        raise _Bad(f"expected an integer in 0..{2**32 - 1}, got {_short(n)}")
+    return n
+
+
 def _choice(options: tuple[str, ...]) -> Callable[[Any], str]:
     def check(v: Any) -> str:
         s = _string(v)
@@ -261,13 +288,15 @@ def _fov(v: Any) -> float:
 
 
 def _uniform_value(v: Any) -> Any:
-    if isinstance(v, float) and not math.isfinite(v):
-        raise _Bad(f"expected a finite number, got {v}")
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        _check_float32(v)
     if isinstance(v, (bool, int, float, str)):  # a string names a scene quantity (resolved later)
         return v
     if isinstance(v, list) and 1 <= len(v) <= 16 and all(isinstance(x, (bool, int, float)) for x in v):
-        if not all(math.isfinite(x) for x in v):
+        if not all(isinstance(x, bool) or math.isfinite(x) for x in v):
             raise _Bad(f"expected finite numbers, got {_toml(v)}")
+        if not all(isinstance(x, bool) or _finite_float32(x) for x in v):
+            raise _Bad(f"expected numbers within +-{FLOAT32_MAX:.4g} (float32), got {_short(_toml(v))}")
         return tuple(v)
     raise _Bad(f"expected a number, a boolean, an array of up to 16 of them or a scene quantity name, got {_describe(v)}")
 
@@ -331,7 +360,7 @@ TEXTURE_KEYS = {
     "size": _texture_size,
     "filter": _choice(FILTERS),
     "wrap": _choice(WRAPS),
-    "seed": _integer,
+    "seed": _seed,
     "bump_scale": _number,
     "text": _string,
 }
@@ -516,10 +545,28 @@ def _textures(reader: _Reader, data: dict, base_dir: Path) -> dict[str, TextureS
     return specs
 
 
+#: Pixels a scene may have unless the command line allows more (``--max-pixels``): the interpreter
+#: needs about BYTES_PER_PIXEL bytes per pixel (measured: 2.4 GB at 4096 x 4096), so the default
+#: keeps a run near 1.2 GB.
+DEFAULT_MAX_PIXELS = 2048 * 4096
+BYTES_PER_PIXEL = 150
+max_pixels = DEFAULT_MAX_PIXELS
+
+
+def _check_size(reader: _Reader, scene: Scene) -> None:
+    pixels = scene.width * scene.height
+    if pixels > max_pixels:
+        need = pixels * BYTES_PER_PIXEL / 2**30
+        reader.error(("resolution",), f"resolution: {scene.width}x{scene.height} is {pixels / 1e6:.1f}M pixels, which "
+                     f"would need about {need:.1f} GiB; scenes are limited to {max_pixels / 1e6:.1f}M pixels "
+                     "(--max-pixels N raises the limit)", "E-scene-limit")
+
+
 def _check_geometry(reader: _Reader, scene: Scene) -> None:
     """The camera must see the front side of a non-degenerate quad that lies wholly in front of it."""
     import math
 
+    _check_size(reader, scene)
     cam = scene.camera
     forward = [t - e for t, e in zip(cam.target, cam.eye)]
     if math.hypot(*forward) < 1e-9:
