@@ -765,8 +765,8 @@ def test_selects_do_literal_arithmetic_on_the_literals_of_a_select_tree():
     run(selects, b.program)
     run(dce, b.program)
     assert ops(b.program) == ["input", "input", "cmp", "cmp", "output"]
-    for pv, qv, expected in ((1, 1, 1.1), (-1, 1, 2.1), (1, -1, 3.3)):
-        assert evaluate(b.program, {"p": [pv], "q": [qv]})[0] == pytest.approx(expected)
+    for pv, qv, expected in ((1, 1, 1.1), (-1, 1, 2.1), (1, -1, 3.3)):  # computed at ps_2_0's fp24
+        assert evaluate(b.program, {"p": [pv], "q": [qv]})[0] == pytest.approx(expected, rel=2.0**-16)
 
 
 def test_madfuse_puts_a_mul_shared_by_adds_into_each_of_them():

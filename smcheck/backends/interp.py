@@ -223,6 +223,7 @@ class _Compiler:
         rounder = self.mode.partial if inst.partial else self.mode.full
         width = inst.result.width if inst.result is not None else None
         sat, dtype = inst.sat, self.dtype
+        positive_zero = dtype == np.float64
 
         def finish(r: np.ndarray) -> np.ndarray:
             if r.dtype != dtype:
@@ -231,6 +232,8 @@ class _Compiler:
                 r = np.broadcast_to(r, (width, r.shape[1])) if r.shape[0] == 1 else r[:width]
             if sat:  # fmax / fmin: saturate(nan) = 0, as D3D10 defines it
                 r = np.fmin(np.fmax(r, 0), 1)
+                if positive_zero:  # numpy's float64 fmax keeps -0 on short arrays only: make it +0
+                    r = r + 0.0
             if rounder is not None:
                 r = rounder(r)
             return r

@@ -32,6 +32,7 @@ A tiny program, as ``format_program`` prints it::
 from __future__ import annotations
 
 import itertools
+import math
 from dataclasses import dataclass, field
 from typing import Any, Iterator, Union
 
@@ -53,6 +54,9 @@ class Value:
 @dataclass(frozen=True)
 class Const:
     values: tuple[float, ...]
+    # computed from a value the scene fixed (specialisation), not written in the program; equal
+    # values are equal Consts either way, but folding only simplifies on a literal of the program
+    scene: bool = field(default=False, compare=False)
 
     @property
     def width(self) -> int:
@@ -274,7 +278,8 @@ def format_src(src: Src, ids: dict | None = None) -> str:
 
 
 def _fmt_const(vals: tuple[float, ...]) -> str:
-    parts = [repr(float(v)) if v != int(v) or abs(v) >= 1e16 else f"{v:.1f}" for v in vals]
+    parts = [repr(float(v)) if not math.isfinite(v) or v != int(v) or abs(v) >= 1e16 else f"{v:.1f}"
+             for v in vals]  # folding can make inf and nan: printed 'inf', '-inf', 'nan'
     return parts[0] if len(parts) == 1 else "(" + ", ".join(parts) + ")"
 
 

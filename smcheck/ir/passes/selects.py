@@ -52,17 +52,18 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
             items.append(item)
         block.items = items
     changed |= _select_peepholes(program)
-    return _fold_into_literal_selects(program) or changed
+    return _fold_into_literal_selects(program, ctx.precision or "fp64") or changed
 
 
-def _fold_into_literal_selects(program: ir.Program) -> bool:
+def _fold_into_literal_selects(program: ir.Program, precision: str) -> bool:
     """Arithmetic with literals on a tree of selects between literals is done on the literals::
 
         %2 = cmp %p, 0.15, 0.4 ; %3 = cmp %q, %2, 0.7   ->   %2 = cmp %p, 1.1, 2.1
         %4 = mad %3, 4.0, 0.5                            ->   %3 = cmp %q, %2, 3.3
 
     (es100_toon's ``floor(level * 4.0 + 0.5)`` after an else-if chain: fxc's listing selects
-    1.1 / 2.1 / 3.3 / 4.5.)  Every select of the tree must be read only by the tree.
+    1.1 / 2.1 / 3.3 / 4.5.)  Every select of the tree must be read only by the tree.  The literals
+    are computed as the instruction would compute them at ``precision`` (``fold.evaluate_const``).
     """
     from smcheck.ir.passes.fold import evaluate_const
 
@@ -88,7 +89,7 @@ def _fold_into_literal_selects(program: ir.Program) -> bool:
         def apply(value: Src, inst=inst, pos=pos) -> Src:
             args = list(inst.args)
             args[pos] = value
-            return evaluate_const(inst.op, tuple(args), inst.sat, 1)
+            return evaluate_const(inst.op, tuple(args), inst.sat, 1, precision=precision, partial=inst.partial)
 
         mapping[inst.result] = _map_leaves(inst.args[pos], defs, apply)
     return substitute(program, mapping)

@@ -2,7 +2,9 @@
 
 Reads of those uniforms become constants, so folding and DCE can delete the features the scene
 switches off (an ``if (useShadows)`` on a known bool, a known loop count).  Values are scalars or
-flat sequences in register order (vectors, matrices column by column, arrays element by element)::
+flat sequences in register order (vectors, matrices column by column, arrays element by element).
+Each value is rounded as the interpreter rounds a uniform register at ``PassContext.precision``
+(float32, then fp24 / fp16), so the constant is the value the generic program reads::
 
     %2:1 = uniform name=bumpScale register=0     ->   (uses of %2 read 0.05)
 """
@@ -11,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from smcheck.ir import foldxp
 from smcheck.ir import nodes as ir
 from smcheck.diagnostics import SmcheckError
 from smcheck.ir.nodes import Src, Value
@@ -23,6 +26,7 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
     if not ctx.constants:
         return False
     mapping: dict[Value, Src] = {}
+    register = register_rounding(ctx.precision or "fp64")
     for inst in ir.instructions(program.body):
         if inst.op != "uniform" or inst.args or inst.attrs["name"] not in ctx.constants:
             continue
@@ -34,8 +38,19 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
         if len(values) != width:
             raise SmcheckError.at(inst.span, f"scene value for uniform '{inst.attrs['name']}' has "
                                   f"{len(flat)} components, too few for register {inst.attrs.get('register', 0)}")
-        mapping[inst.result] = const_src(values[:inst.result.width])
+        mapping[inst.result] = const_src((register(v) for v in values[:inst.result.width]), scene=True)
     return substitute(program, mapping)
+
+
+def register_rounding(precision: str):
+    """A uniform value as the interpreter's constant register holds it (``interp._prepare_uniforms``)."""
+    mode = foldxp.arithmetic(precision)
+
+    def rounded(value: float) -> float:
+        value = foldxp.round_float32(value) if mode.dtype == foldxp.FLOAT32 else value
+        return mode.full(value) if mode.full is not None else value
+
+    return rounded
 
 
 def flatten(value) -> list[float]:

@@ -110,7 +110,7 @@ def compose(use: Src, replacement: Src) -> Src:
     if isinstance(replacement.ref, Const):
         vals = [replacement.ref.values[i] for i in swizzle]
         vals = [abs(v) if absolute else v for v in vals]
-        return const_src([-v if neg else v for v in vals])
+        return const_src([-v if neg else v for v in vals], scene=replacement.ref.scene)
     return make_src(replacement.ref, swizzle, neg, absolute)
 
 
@@ -120,8 +120,9 @@ def make_src(ref, swizzle: tuple[int, ...], neg: bool = False, absolute: bool = 
     return Src(ref, sw, neg, absolute)
 
 
-def const_src(values) -> Src:
-    return Src(Const(tuple(float(v) + 0.0 for v in values)))
+def const_src(values, *, scene: bool = False) -> Src:
+    """A literal Src (``scene``: computed from values a scene fixed, see ``nodes.Const``)."""
+    return Src(Const(tuple(float(v) for v in values), scene))
 
 
 def const_values(src: Src) -> tuple[float, ...] | None:
@@ -164,7 +165,7 @@ def _read_components(src: Src, swizzle: tuple[int, ...]) -> Src:
         vals = [ref.values[i] for i in swizzle]
         if src.abs:
             vals = [abs(v) for v in vals]
-        return const_src([-v if src.neg else v for v in vals])
+        return const_src([-v if src.neg else v for v in vals], scene=ref.scene)
     return make_src(ref, swizzle, src.neg, src.abs)
 
 
@@ -181,7 +182,7 @@ def same_src(a: Src, b: Src) -> bool:
 
 def negate(src: Src) -> Src:
     if isinstance(src.ref, Const):
-        return const_src(-v for v in const_values(src))
+        return const_src((-v for v in const_values(src)), scene=src.ref.scene)
     return replace(src, neg=not src.neg)
 
 
