@@ -447,3 +447,87 @@ def test_local_arrays_larger_than_every_register_file_are_refused_before_lowerin
         compile_program(fe, "ps_3_0")
     diag = err.value.diagnostics[0]
     assert diag.code == "E-array-size" and diag.span.line == 3 and "'a' needs" in diag.message
+
+
+# ---------------------------------------------------------------- one meaning for constants
+# A float const is its initialiser, lowered like run-time code, so the pass pipeline folds it
+# with the same expansion of the built-in at the precision the program runs at: the folded
+# const and the same expression on a uniform draw the same bits.
+CONSTANT_EXPRESSIONS = {
+    "atan": "vec4(atan({x}))",
+    "atan2": "vec4(atan({x}, -0.75))",
+    "pow": "vec4(pow({x}, 2.5))",
+    "exp2": "vec4(exp2({x} * 3.3))",
+    "log2": "vec4(log2({x}))",
+    "sin": "vec4(sin({x} * 5.0), cos({x}), 0.0, 1.0)",
+    "normalize": "vec4(normalize(vec3({x}, 0.25, 1.0)), 1.0)",
+    "length": "vec4(length(vec2({x}, 0.75)))",
+    "smoothstep": "vec4(smoothstep(0.2, 0.9, {x}))",
+    "mod": "vec4(mod({x} + 3.15, 0.3))",
+}
+PROFILE_PRECISIONS = [("ps_2_0", "fp24"), ("ps_3_0", "fp32"), ("ps_3_0", "fp16"), ("ps_3_0", "fp64")]
+
+
+def _compile_at(text, profile, precision):
+    from smcheck.ir import passes
+    from smcheck.ir.lower import lower_program
+
+    fe = compile_source(text, "c.frag")
+    assert fe.ok, fe.sink.format(fe.sources)
+    program = lower_program(fe.unit, "c.frag")
+    return passes.run_pipeline(program, passes.context_for(profile, precision=precision), check=True)
+
+
+def _pixel(program, precision, uniforms):
+    from smcheck.backends.interp import run
+
+    return run(program, {}, uniforms, {}, precision=precision, lanes=4).colors["color0"][:, 0]
+
+
+@pytest.mark.parametrize("profile, precision", PROFILE_PRECISIONS)
+@pytest.mark.parametrize("name", sorted(CONSTANT_EXPRESSIONS))
+def test_a_const_means_what_the_same_run_time_expression_means(name, profile, precision):
+    """``const float a = atan(0.5)`` and ``atan(x)`` with the uniform x = 0.5: bit-identical."""
+    expr = CONSTANT_EXPRESSIONS[name]
+    folded = _compile_at(f"#version 120\nconst vec4 a = {expr.format(x='0.5')};\n"
+                         "void main() { gl_FragColor = a; }\n", profile, precision)
+    run_time = _compile_at(f"#version 120\nuniform float x;\n"
+                           f"void main() {{ gl_FragColor = {expr.format(x='x')}; }}\n", profile, precision)
+    const_bits = _pixel(folded, precision, {})
+    run_bits = _pixel(run_time, precision, {"x": 0.5})
+    assert const_bits.tobytes() == run_bits.tobytes(), (const_bits, run_bits)
+
+
+@pytest.mark.parametrize("profile, precision", PROFILE_PRECISIONS)
+def test_a_const_atan_is_the_same_call_in_an_expression(profile, precision):
+    """The issue's example: ``const float a = atan(0.5)`` was math.atan's 0.4636476 while
+    ``vec4(atan(0.5))`` was the lowering's expansion (0.4609491 then); now both are the expansion."""
+    program = _compile_at("#version 120\nconst float a = atan(0.5);\n"
+                          "void main() { gl_FragColor = vec4(a, atan(0.5), 0.0, 1.0); }\n", profile, precision)
+    r, g = _pixel(program, precision, {})[:2]
+    assert r.tobytes() == g.tobytes()
+
+
+def test_const_floats_reach_the_ir_as_their_initialiser():
+    """Before the passes, a computed const is instructions at the top, read where it is used;
+    a literal const is the literal (not a float32 rounding of it)."""
+    from smcheck.ir.lower import lower_program
+
+    fe = compile_source("#version 120\nconst float k = 0.1;\nconst float two_k = 2.0 * k;\nuniform float u;\n"
+                        "void main() { gl_FragColor = vec4(u * k, two_k, 0.0, 1.0); }\n", "c.frag")
+    text = ir.format_program(lower_program(fe.unit, "c.frag"), stable=True)
+    assert "mul 2.0, 0.1" in text and "0.10000000149" not in text
+
+
+@pytest.mark.parametrize("decl", ["const float N = 4.0;", "const float N = 2.0 * 2.0;", "const float N = sqrt(16.0);"])
+def test_loops_bounded_by_a_float_const_keep_their_trip_count(decl):
+    """The loop analysis computes a bound by lowering and folding it too (sqrt(16.0) is
+    rsq + rcp, folded exactly at float64)."""
+    text = f"#version 120\n{decl}\nuniform float u;\nvoid main() {{ float s = 0.0;\n" \
+           "  for (float i = 0.0; i < N; i += 1.0) { s += u; }\n  gl_FragColor = vec4(s); }\n"
+    fe = compile_source(text, "l.frag")
+    assert fe.ok, fe.sink.format(fe.sources)
+    program = compile_program(fe, "ps_2_0", check_each_pass=True)
+    assert ops_of(program).count("add") <= 4 and not _loops(program)
+    assert color("float s = 0.0; for (float i = 0.0; i < N; i += 1.0) { s += 0.5; } gl_FragColor = vec4(s);",
+                 decl)[0] == 2.0

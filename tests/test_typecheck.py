@@ -283,13 +283,36 @@ def test_lvalues_that_are_fine():
 
 
 # ---------------------------------------------------------------- constants
-def test_const_folding_records_values():
+def test_const_folding_records_int_and_bool_values_only():
+    """Typing needs int and bool values; a float const means its run-time value, so the lowering
+    computes it from the initialiser (kept on the symbol) and the checker records none."""
     unit = compile_ok(main_body("float x = n * 2.0;", "const float n = 8.0;\nconst int N = 4*2;\n"
                                 "const vec3 v = vec3(1.0, 2.0, 3.0) * 2.0;\nconst float z = v.z + float(N);\n"
-                                "const float f = 1;"))
-    values = {n: declarator(unit, n).ref.const_value for n in ("n", "N", "v", "z", "f")}
-    assert values == {"n": 8.0, "N": 8, "v": (2.0, 4.0, 6.0), "z": 14.0, "f": 1.0}
-    assert isinstance(values["N"], int) and isinstance(values["f"], float)
+                                "const float f = 1;\nconst bool b = N > 7 && true;\nconst ivec2 k = ivec2(N, -N / 3);"))
+    values = {n: declarator(unit, n).ref.const_value for n in ("n", "N", "v", "z", "f", "b", "k")}
+    assert values == {"n": None, "N": 8, "v": None, "z": None, "f": None, "b": True, "k": (8, -2)}
+    assert isinstance(values["N"], int) and values["b"] is True
+    assert isinstance(declarator(unit, "z").ref.initialiser, A.Binary)
+    assert declarator(unit, "x").ref.initialiser is None  # only consts keep it
+
+
+def test_float_parts_of_int_constants_are_computed_by_the_ir():
+    """``int(2.5 * PI)``: the float product is lowered and folded by the IR constant folder
+    (float32), not evaluated by a second evaluator in the checker."""
+    from smcheck.ir.lower import evaluate_constant
+
+    unit = compile_ok(main_body("float a[int(2.5 * PI)]; a[6] = 1.0;",
+                                "const float PI = 3.14159;\nconst int N = int(sqrt(50.0));\n"
+                                "const float A = atan(0.5);\nconst bool B = A < 0.4636;\n"
+                                "const int M = ivec2(vec2(2.9, -2.9)).y;"))
+    assert declarator(unit, "a").ref.type == Type("float", array=7)
+    assert declarator(unit, "N").ref.const_value == 7
+    assert declarator(unit, "M").ref.const_value == -2
+    atan = declarator(unit, "A").init
+    assert fold(atan) == evaluate_constant(atan, "fp32")  # the lowering's expansion, folded
+    assert declarator(unit, "B").ref.const_value is (evaluate_constant(atan, "fp32") < 0.4636)
+    assert any("index 7 is out of range" in m for m in errors(main_body("float a[7]; a[int(2.5 * PI)] = 1.0;",
+                                                                       "const float PI = 3.14159;")))
 
 
 def test_const_needs_constant_initialiser():
@@ -311,13 +334,15 @@ def test_fold_matrix_times_vector():
     unit = compile_ok(main_body("", "const mat2 m = mat2(1.0, 2.0, 3.0, 4.0);\nconst vec2 v = m * vec2(1.0, 1.0);"
                                 "\nconst vec2 w = vec2(1.0, 1.0) * m;"))
     # columns (1,2) and (3,4): m*v = (4, 6); v*m = (3, 7)
-    assert declarator(unit, "v").ref.const_value == (4.0, 6.0)
-    assert declarator(unit, "w").ref.const_value == (3.0, 7.0)
+    assert fold(declarator(unit, "v").init) == (4.0, 6.0)
+    assert fold(declarator(unit, "w").init) == (3.0, 7.0)
+    assert fold(declarator(unit, "m").init) == (1.0, 2.0, 3.0, 4.0)
 
 
-def test_fold_uses_float32():
-    unit = compile_ok(main_body("", "const float t = 0.1;"))
-    assert declarator(unit, "t").ref.const_value != 0.1 and abs(declarator(unit, "t").ref.const_value - 0.1) < 1e-8
+def test_fold_computes_floats_at_float32():
+    unit = compile_ok(main_body("", "const float t = 0.1;\nconst float u = t * 3.0;"))
+    assert fold(declarator(unit, "t").init) == 0.10000000149011612  # the literal, converted to float32
+    assert fold(declarator(unit, "u").init) == 0.30000001192092896  # float32 0.1 * 3, rounded to float32
 
 
 def test_fold_returns_none_for_non_constants():
@@ -583,10 +608,13 @@ def test_an_interface_block_name_still_clashes():
 
 # ---------------------------------------------------------------- long chains (no recursion per link)
 def test_a_long_sum_is_typed_and_folded():
-    unit = compile_ok(main_body("gl_FragColor = vec4(k + x);",
-                                "const float k = " + " + ".join(["1.0"] * 3000) + ";\nuniform float x;"))
+    unit = compile_ok(main_body("gl_FragColor = vec4(float(k) + x);",
+                                "const int k = " + " + ".join(["1"] * 3000) + ";\nuniform float x;"))
     k = unit.decls[0].declarators[0]  # not declarator(): its tree walk recurses along the chain
-    assert k.name == "k" and k.ref.const_value == 3000.0
+    assert k.name == "k" and k.ref.const_value == 3000
+    unit = compile_ok(main_body("gl_FragColor = vec4(f + x);",
+                                "const float f = " + " + ".join(["1.0"] * 3000) + ";\nuniform float x;"))
+    assert unit.decls[0].declarators[0].ref.type == FLOAT  # typed; its value is the lowering's business
 
 
 def test_long_swizzle_and_index_chains_are_typed():

@@ -1,7 +1,7 @@
 """The typed AST: small frozen dataclasses, each with the source span it came from.
 
 The parser (``parse.py``) builds these nodes with ``ty`` / ``ref`` left as None.  The type checker
-(``typecheck.py``) returns a *new* tree (``dataclasses.replace``) in which every :class:`Expr` has
+(``typecheck/``) returns a *new* tree (``dataclasses.replace``) in which every :class:`Expr` has
 ``ty`` set and every name or call has ``ref`` resolved, so later stages never re-derive types.
 
 ``ty`` and ``ref`` do not take part in equality and are left out of :func:`dump` unless asked, so
@@ -391,8 +391,10 @@ class Symbol:
     """What a name refers to.  Identity matters: two locals called ``h`` are two symbols.
 
     kind: 'uniform' | 'input' | 'output' | 'local' | 'param' | 'global' | 'const' | 'builtin'.
-    ``const_value`` holds the folded value of a ``const`` with a constant initialiser
-    (a Python float/int/bool, or a tuple of them for vectors/matrices in column-major order).
+    ``const_value`` holds the folded value of an int or bool ``const`` (a Python int/bool, or a
+    tuple for vectors, arrays and structs) and of a built-in constant; ``initialiser`` is the typed
+    initialiser of every ``const``.  A float ``const`` has no ``const_value``: the lowering computes
+    it from ``initialiser`` like any other expression, so it means what run-time code means.
     ``location`` is the ``layout(location=N)`` of an ``out``; ``precision`` the effective one.
     """
 
@@ -404,6 +406,7 @@ class Symbol:
     const_value: Any = None
     location: int | None = None
     direction: str | None = None  # for params
+    initialiser: Expr | None = None  # of a const
 
 
 @dataclass(frozen=True, eq=False)

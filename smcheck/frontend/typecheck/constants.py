@@ -1,13 +1,27 @@
 """Constant expressions (GLSL 1.10 section 4.3.3): which expressions are constant, and their values.
 
 :func:`is_constant` says whether a typed expression is a constant expression; :func:`fold`
-computes its value for the rules that need one (array sizes, constant indices, case labels, the
-value of a ``const``).  Free functions on the typed tree: they need no checker state.
+computes its value for the rules that need one: array sizes, constant indices, case labels and
+the value of an int or bool ``const``.  Free functions on the typed tree: they need no checker
+state.
+
+Ints and bools are folded here, exactly.  Floats are not computed here at all: GLSL's float
+constant expressions mean what the same expression means at run time.  A float ``const`` gets no
+value (the lowering computes it from its initialiser, and the passes fold it at the program's
+precision), and where typing needs a float's value, inside an int or bool expression
+(``int(2.5 * PI)``, ``x < 1.0``), the float part is lowered to IR and folded by the IR constant
+folder at float32 (:func:`smcheck.ir.lower.evaluate_constant`), the same built-in expansions and
+op meanings the program runs:
+
+    >>> from smcheck.frontend.load import compile_source
+    >>> unit = compile_source("const float PI = 3.14159; float a[int(2.5 * PI)];"
+    ...                       "void main() {}", "a.frag").unit
+    >>> unit.decls[1].declarators[0].ref.type.array, unit.decls[0].declarators[0].ref.const_value
+    (7, None)
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from typing import Any
 
@@ -22,7 +36,7 @@ from smcheck.frontend.typecheck.checker import (
     is_error,
 )
 from smcheck.frontend.types import Type
-from smcheck.ir.foldxp import round_float32
+from smcheck.ir.lower import evaluate_constant
 
 # The texture functions the constant folder must never treat as constant expressions.
 _NON_CONSTANT_BUILTINS = {n for n in BUILTIN_FUNCTIONS if n.startswith(("texture", "texel", "dFd", "fwidth", "noise"))}
@@ -53,8 +67,9 @@ def is_constant(e: A.Expr) -> bool:
 def fold(e: A.Expr | None) -> Any:
     """The value of a typed constant expression, or None when it is not constant (or not foldable).
 
-    Scalars fold to Python bool/int/float (floats rounded to float32); vectors and matrices to a
-    flat column-major tuple; arrays and structs to a tuple of element / field values.
+    Ints and bools fold exactly, to Python int/bool; a float part is computed by the IR (see the
+    module docstring), giving a float.  Vectors and matrices give a flat column-major tuple,
+    arrays and structs a tuple of element / field values.
 
     >>> from smcheck.frontend.types import INT
     >>> fold(A.Binary(A.SPAN, "*", A.IntLit(A.SPAN, 4, ty=INT), A.IntLit(A.SPAN, 2, ty=INT), ty=INT))
@@ -68,16 +83,24 @@ def fold(e: A.Expr | None) -> Any:
         return None
 
 
+def holds_floats(ty: Type) -> bool:
+    """Whether a value of ``ty`` has a float in it (a float scalar, vector, matrix, an array of
+    them, a struct with such a field): the type checker gives such a ``const`` no value."""
+    if ty.kind == "struct" and ty.struct is not None:
+        return any(holds_floats(fty) for _, fty in ty.struct.fields)
+    return ty.kind == "float"
+
+
 def _pack(values: list, ty: Type) -> Any:
     if ty.is_array or ty.kind == "struct":
         return tuple(values)
-    cast = {"float": lambda v: round_float32(float(v)), "int": int, "bool": bool}[ty.kind]
+    cast = {"float": float, "int": int, "bool": bool}[ty.kind]
     values = [cast(v) for v in values]
     return values[0] if ty.is_scalar else tuple(values)
 
 
 def _coerce(value: Any, ty: Type) -> Any:
-    """A folded value converted to the declared type (``const float x = 1;`` holds 1.0)."""
+    """A folded value converted to the declared type (an int computed by the IR holds 3.0)."""
     if value is None or ty.is_array or ty.kind == "struct":
         return value
     return _pack(_flat(value), ty)
@@ -88,9 +111,10 @@ def _flat(value: Any) -> list:
 
 
 def _fold(e: A.Expr) -> Any:
-    """Left-deep chains fold from the innermost link outwards in a loop (no recursion per link)."""
+    """Left-deep chains fold from the innermost link outwards in a loop (no recursion per link);
+    a float part of the chain is one leaf, computed by the IR."""
     links = []
-    while isinstance(e, _CHAIN_LINKS):
+    while isinstance(e, _CHAIN_LINKS) and not holds_floats(e.ty):
         links.append(e)
         e = _chain_base(e)
     value = _fold_leaf(e)
@@ -107,17 +131,14 @@ def _fold_link(e: A.Expr, inner: Any) -> Any:
     index = _fold(e.index)
     if inner is None or index is None:
         return None
-    if e.base.ty.is_matrix:
-        rows = e.base.ty.rows
-        return _pack(_flat(inner)[index * rows:(index + 1) * rows], e.ty)
-    return _flat(inner)[index]
+    return _coerce(_flat(inner)[index], e.ty)
 
 
 def _fold_leaf(e: A.Expr) -> Any:
+    if holds_floats(e.ty):
+        return evaluate_constant(e, "fp32")
     if isinstance(e, (A.IntLit, A.BoolLit)):
         return e.value
-    if isinstance(e, A.FloatLit):
-        return round_float32(e.value)
     if isinstance(e, A.Name):
         return e.ref.const_value
     if isinstance(e, A.Unary):
@@ -130,8 +151,8 @@ def _fold_leaf(e: A.Expr) -> Any:
         if any(a is None for a in args):
             return None
         if e.ref.kind == "constructor":
-            return _fold_constructor(e.ty, args, [a.ty for a in e.args])
-        return _fold_builtin(e.callee, args, [a.ty for a in e.args], e.ty)
+            return _fold_constructor(e.ty, args)
+        return _fold_builtin(e.callee, args, e.ty)
     return None
 
 
@@ -142,7 +163,7 @@ def _fold_field(e: A.Field, base: Any) -> Any:
         comps = _flat(base)
         return _pack([comps[i] for i in e.swizzle], e.ty)
     names = [n for n, _ in e.base.ty.struct.fields]
-    return base[names.index(e.name)]
+    return _coerce(base[names.index(e.name)], e.ty)
 
 
 def _fold_unary(op: str, value: Any, ty: Type) -> Any:
@@ -152,20 +173,16 @@ def _fold_unary(op: str, value: Any, ty: Type) -> Any:
     return _pack([fn(v) for v in _flat(value)], ty)
 
 
-_SCALAR_OPS: dict[str, Callable[[Any, Any], Any]] = {
+_INTEGER_ARITHMETIC: dict[str, Callable[[int, int], int]] = {
     "+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b,
+    "/": lambda a, b: int(a / b),  # GLSL integer division truncates toward zero
     "%": lambda a, b: a % b, "<<": lambda a, b: a << b, ">>": lambda a, b: a >> b,
     "&": lambda a, b: a & b, "|": lambda a, b: a | b, "^": lambda a, b: a ^ b,
 }
 
 
-def _divide(a, b):
-    if isinstance(a, int) and isinstance(b, int):
-        return int(a / b)  # GLSL integer division truncates toward zero
-    return a / b
-
-
 def _fold_binary(op: str, lv: Any, lt: Type, rv: Any, rt: Type, ty: Type) -> Any:
+    """An int or bool result; the operands of a comparison may be floats the IR computed."""
     if lv is None or rv is None:
         return None
     if op in _LOGICAL_OPS:
@@ -178,79 +195,32 @@ def _fold_binary(op: str, lv: Any, lt: Type, rv: Any, rt: Type, ty: Type) -> Any
     if op in _RELATIONAL_OPS:
         a, b = lc[0], rc[0]
         return {"<": a < b, ">": a > b, "<=": a <= b, ">=": a >= b}[op]
-    if op == "*" and not lt.is_scalar and not rt.is_scalar and (lt.is_matrix or rt.is_matrix):
-        return _pack(_matmul(lc, lt, rc, rt), ty)
     n = max(len(lc), len(rc))
     lc = lc * n if len(lc) == 1 else lc
     rc = rc * n if len(rc) == 1 else rc
-    fn = _divide if op == "/" else _SCALAR_OPS[op]
-    return _pack([fn(a, b) for a, b in zip(lc, rc)], ty)
+    return _pack([_INTEGER_ARITHMETIC[op](a, b) for a, b in zip(lc, rc)], ty)
 
 
-def _matmul(lc: list, lt: Type, rc: list, rt: Type) -> list:
-    """Column-major product; a vector on the left is a row vector, on the right a column."""
-    l_rows, l_cols = (1, lt.rows) if lt.is_vector else (lt.rows, lt.cols)
-    r_rows, r_cols = (rt.rows, 1) if rt.is_vector else (rt.rows, rt.cols)
-    out = []
-    for c in range(r_cols):
-        for r in range(l_rows):
-            out.append(sum(lc[k * l_rows + r] * rc[c * r_rows + k] for k in range(l_cols)))
-    return out
-
-
-def _fold_constructor(ty: Type, args: list, arg_types: list[Type]) -> Any:
+def _fold_constructor(ty: Type, args: list) -> Any:
+    """An int or bool scalar, vector, array or struct (a float argument converts as GLSL says)."""
     if ty.is_array or ty.kind == "struct":
         return tuple(args)
-    if ty.is_matrix:
-        return _pack(_matrix_components(ty, args, arg_types), ty)
     comps = [c for a in args for c in _flat(a)]
     if len(comps) == 1:
         comps = comps * ty.components
     return _pack(comps[:ty.components], ty)
 
 
-def _matrix_components(ty: Type, args: list, arg_types: list[Type]) -> list:
-    if len(args) == 1 and arg_types[0].is_scalar:  # diagonal
-        return [args[0] if r == c else 0.0 for c in range(ty.cols) for r in range(ty.rows)]
-    if len(args) == 1 and arg_types[0].is_matrix:  # resize: identity outside the source
-        src, st = _flat(args[0]), arg_types[0]
-        return [src[c * st.rows + r] if r < st.rows and c < st.cols else float(r == c)
-                for c in range(ty.cols) for r in range(ty.rows)]
-    return [c for a in args for c in _flat(a)][:ty.components]
-
-
-def _smoothstep(e0, e1, x):
-    t = min(max((x - e0) / (e1 - e0), 0.0), 1.0)
-    return t * t * (3.0 - 2.0 * t)
-
-
-_FOLD_COMPONENTWISE: dict[str, Callable[..., Any]] = {
-    "radians": math.radians, "degrees": math.degrees, "sin": math.sin, "cos": math.cos, "tan": math.tan,
-    "asin": math.asin, "acos": math.acos, "exp": math.exp, "log": math.log, "exp2": lambda x: 2.0 ** x,
-    "log2": math.log2, "sqrt": math.sqrt, "inversesqrt": lambda x: 1.0 / math.sqrt(x), "abs": abs,
-    "sign": lambda x: (x > 0) - (x < 0), "floor": math.floor, "ceil": math.ceil,
-    "fract": lambda x: x - math.floor(x), "trunc": math.trunc, "pow": math.pow,
-    "mod": lambda x, y: x - y * math.floor(x / y), "min": min, "max": max,
-    "clamp": lambda x, lo, hi: min(max(x, lo), hi), "mix": lambda x, y, a: x * (1.0 - a) + y * a,
-    "step": lambda edge, x: 0.0 if x < edge else 1.0, "smoothstep": _smoothstep,
+_INTEGER_BUILTINS: dict[str, Callable[..., int]] = {
+    "abs": abs, "sign": lambda x: (x > 0) - (x < 0), "min": min, "max": max,
+    "clamp": lambda x, lo, hi: min(max(x, lo), hi),
 }
 
 
-def _fold_builtin(name: str, args: list, arg_types: list[Type], ty: Type) -> Any:
-    if name == "atan" and len(args) == 2:
-        return _fold_builtin_map(math.atan2, args, ty)
-    if name == "atan":
-        return _fold_builtin_map(math.atan, args, ty)
-    if name in _FOLD_COMPONENTWISE:
-        return _fold_builtin_map(_FOLD_COMPONENTWISE[name], args, ty)
-    if name == "dot":
-        return round_float32(sum(a * b for a, b in zip(_flat(args[0]), _flat(args[1]))))
-    if name == "length":
-        return round_float32(math.sqrt(sum(a * a for a in _flat(args[0]))))
-    return None  # not folded; still a constant expression, just without a known value
-
-
-def _fold_builtin_map(fn: Callable[..., Any], args: list, ty: Type) -> Any:
+def _fold_builtin(name: str, args: list, ty: Type) -> Any:
+    """The int built-ins (GLSL 1.30: abs, sign, min, max, clamp) on int arguments."""
+    if ty.kind != "int" or name not in _INTEGER_BUILTINS:
+        return None  # not folded; still a constant expression, just without a known value
     n = ty.components
     columns = [_flat(a) * n if len(_flat(a)) == 1 else _flat(a) for a in args]
-    return _pack([fn(*parts) for parts in zip(*columns)], ty)
+    return _pack([_INTEGER_BUILTINS[name](*parts) for parts in zip(*columns)], ty)

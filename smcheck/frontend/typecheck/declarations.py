@@ -3,9 +3,10 @@
 ``resolve_type`` turns a :class:`~smcheck.frontend.glsl_ast.TypeSpec` into a
 :class:`~smcheck.frontend.types.Type` (struct declarations and array sizes included); a variable
 declaration gets its storage kind from its qualifiers and the version rules, each declarator its
-:class:`~smcheck.frontend.glsl_ast.Symbol` (a ``const`` with its folded value, an ``out`` with
-its location), and its initialiser is checked.  Also the ``precision`` statement, the default
-precisions it sets, the ES rule that a float needs one, and the output mix checked at the end.
+:class:`~smcheck.frontend.glsl_ast.Symbol` (a ``const`` with its initialiser, and the folded
+value of an int or bool one; an ``out`` with its location), and its initialiser is checked.
+Also the ``precision`` statement, the default precisions it sets, the ES rule that a float needs
+one, and the output mix checked at the end.
 """
 
 from __future__ import annotations
@@ -22,7 +23,12 @@ from smcheck.frontend.typecheck.checker import (
     _precision_key,
     is_error,
 )
-from smcheck.frontend.typecheck.constants import _coerce, fold, is_constant
+from smcheck.frontend.typecheck.constants import (
+    _coerce,
+    fold,
+    holds_floats,
+    is_constant,
+)
 from smcheck.frontend.types import INT, StructType, Type, type_named
 
 _UNSUPPORTED_TYPES = {"uint", "uvec2", "uvec3", "uvec4", "sampler1D", "sampler1DShadow", "sampler2DShadow"}
@@ -269,9 +275,13 @@ class DeclarationChecker(CheckerBase):
             self.error(d.span, f"'{d.name}': variables cannot have type 'void'")
             ty = ERROR
         precision = self._require_precision(d.name, ty, explicit_precision, decl.type.span)
-        const_value = _coerce(fold(init), ty) if kind == "const" and not is_error(ty) else None
+        # Only what typing needs is folded: an int or bool const.  A float one means what the
+        # same expression means at run time, so the lowering computes it from the initialiser.
+        folds = kind == "const" and not is_error(ty) and not holds_floats(ty)
+        const_value = _coerce(fold(init), ty) if folds else None
         location = self._output_location(decl, ty) if kind == "output" else None
-        symbol = Symbol(d.name, kind, ty, d.span, precision, const_value, location)
+        symbol = Symbol(d.name, kind, ty, d.span, precision, const_value, location,
+                        initialiser=init if kind == "const" else None)
         if kind == "output":
             self.user_outputs.append(symbol)
         self.declare(d.name, symbol, d.span)

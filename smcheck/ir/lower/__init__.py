@@ -18,6 +18,9 @@ Decisions (docs/ir.md has the full list):
   (``max_trips`` only when the body can ``break``, or the condition is ``i < C1 && ...``);
   ``while`` / ``do`` loops get neither.
 * ``c ? a : b`` is a select, unless an arm contains a loop (a call to a march): then an If.
+* A float ``const`` is its initialiser, lowered like any other expression (once, at the top), so
+  the passes fold it with the run-time meaning at the program's precision; only int and bool
+  ``const`` values come folded from the type checker.
 
     >>> from smcheck.frontend.load import compile_source
     >>> fe = compile_source("void main() { gl_FragColor = vec4(0.5); }", "a.frag")
@@ -36,7 +39,7 @@ The lowering is one class, :class:`_Lowerer`, composed of one mixin per kind of 
 ``inlining``      user functions, inlined at each call
 ``expressions``   names, indexing, operators, comparisons, assignments, selects
 ``calls``         constructors and the expansion of every GLSL built-in into D3D9 ops
-``constants``     constant values the lowering needs itself
+``constants``     what a ``const`` reads; constant values computed by lowering and folding
 ================  ===============================================================================
 
 Mixins rather than free functions taking the builder (mypyc's irbuild style): lowering is one
@@ -48,23 +51,37 @@ imports another to recurse into it.  The methods one mixin calls on another are 
 
 from __future__ import annotations
 
+from typing import Any
+
 from smcheck.frontend import glsl_ast as A
 from smcheck.ir import nodes as ir
 from smcheck.ir.lower.calls import CallLowering
+from smcheck.ir.lower.constants import ConstantLowering, evaluate
 from smcheck.ir.lower.expressions import ExpressionLowering
 from smcheck.ir.lower.inlining import InliningLowering
 from smcheck.ir.lower.loops import LoopLowering
 from smcheck.ir.lower.statements import StatementLowering
 from smcheck.ir.lower.storage import StorageLowering
 
-__all__ = ["lower_program"]
+__all__ = ["evaluate_constant", "lower_program"]
 
 
 class _Lowerer(StorageLowering, StatementLowering, LoopLowering, InliningLowering, ExpressionLowering,
-               CallLowering):
+               CallLowering, ConstantLowering):
     """The whole lowering: every construct's rules over one :class:`~.builder.Builder` state."""
 
 
 def lower_program(unit: A.TranslationUnit, filename: str = "<none>") -> ir.Program:
     """Lower a typed translation unit; user errors raise :class:`SmcheckError` (located)."""
     return _Lowerer(unit, filename).run()
+
+
+def evaluate_constant(expr: A.Expr, precision: str = "fp32") -> Any:
+    """The value of a typed constant expression as a program computes it: lowered, then folded by
+    the IR constant folder at ``precision`` ('fp32' or 'fp64'); None when it is not constant.
+
+    A scalar gives a float, a vector or matrix a flat column-major tuple, an array or struct a
+    tuple of its elements' or fields' values (the type checker's use: the float parts of an int
+    constant expression, ``int(2.5 * PI)``).
+    """
+    return evaluate(_Lowerer, expr, precision)

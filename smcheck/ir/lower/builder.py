@@ -5,9 +5,10 @@ a :class:`Mat` (one Src per column) for a matrix, a list for an array, a dict fo
 :class:`SamplerRef` for a sampler.  A variable is a *place tree* of the same shape over
 :class:`~smcheck.ir.nodes.Local` slots (:class:`Place`, :class:`MatPlace`, :class:`ArrPlace`).
 :class:`Builder` holds the program being built, the block instructions go to (``emit``), the
-span they carry, the prologue (varyings and uniforms, read once at the top), the storage of every
-symbol and the stack of functions being inlined; ``run`` is the driver.  The construct mixins
-(``storage``, ``statements``, ``loops``, ``inlining``, ``expressions``, ``calls``) add the rest.
+span they carry, the prologue (varyings, uniforms and const initialisers, computed once at the
+top), the storage of every symbol and the stack of functions being inlined; ``run`` is the driver.
+The construct mixins (``storage``, ``statements``, ``loops``, ``inlining``, ``expressions``,
+``calls``, ``constants``) add the rest.
 """
 
 from __future__ import annotations
@@ -102,6 +103,7 @@ class Builder:
         self.loop_depth = 0
         self.span: Span | None = None
         self.functions: dict[str, A.FunctionDecl] = {}
+        self.constants_only = False  # a scratch lowering of a constant expression (constants.evaluate)
 
     # -------------------------------------------------------------- driver
     def run(self) -> ir.Program:
@@ -190,6 +192,8 @@ class Builder:
         def gather(self, pieces: list[Src]) -> Src: ...
         def components(self, value: RValue) -> list[Src]: ...
         def call(self, e: A.Call) -> RValue: ...
+        def constant_value(self, sym: A.Symbol) -> RValue: ...
+        def constant_scalar(self, e: A.Expr | None) -> float | None: ...
 
 
 # ---------------------------------------------------------------- small helpers

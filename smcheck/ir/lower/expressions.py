@@ -1,13 +1,13 @@
 """Expressions: names, indexing, operators, comparisons, assignments, ``?:``, selects.
 
-A name reads its storage (or the prologue's copy of a varying or uniform register, or the value
-of a folded ``const``); a constant index picks a component, column or element, a run-time one
-becomes a relative ``load`` / ``uniform`` or a chain of selects.  Arithmetic is component-wise
-``add`` / ``mul``; ``a/b`` is ``rcp`` + ``mul`` (a multiply by the reciprocal when ``b`` is a
-constant); int division truncates; matrix products are ``mul`` + ``mad`` chains over columns or one
-dot per column.  Comparisons are ``slt`` / ``sge`` / ``seq`` / ``sne`` (0.0 / 1.0), ``&&`` and
-``||`` are ``mul`` and ``max``, ``!`` is ``1 - b``, and ``c ? a : b`` is a ``cmp`` select, unless an
-arm contains a loop: then an If, so only the chosen arm runs.
+A name reads its storage (or the prologue's copy of a varying or uniform register, or a
+``const``'s value: ``constants``); a constant index picks a component, column or element, a
+run-time one becomes a relative ``load`` / ``uniform`` or a chain of selects.  Arithmetic is
+component-wise ``add`` / ``mul``; ``a/b`` is ``rcp`` + ``mul`` (a multiply by the reciprocal when
+``b`` is a constant); int division truncates; matrix products are ``mul`` + ``mad`` chains over
+columns or one dot per column.  Comparisons are ``slt`` / ``sge`` / ``seq`` / ``sne`` (0.0 / 1.0),
+``&&`` and ``||`` are ``mul`` and ``max``, ``!`` is ``1 - b``, and ``c ? a : b`` is a ``cmp``
+select, unless an arm contains a loop: then an If, so only the chosen arm runs.
 """
 
 from __future__ import annotations
@@ -32,7 +32,7 @@ from smcheck.ir.lower.builder import (
     _nodes,
     _widen,
 )
-from smcheck.ir.lower.constants import _const_tree
+from smcheck.ir.lower.constants import NotConstant, _const_tree
 from smcheck.ir.lower.storage import _registers
 from smcheck.ir.nodes import Src, Value
 from smcheck.ir.passes.util import compose, const_src, const_values, negate
@@ -101,6 +101,10 @@ class ExpressionLowering(Builder):
         sym = e.ref
         if sym.const_value is not None:
             return _const_tree(sym.const_value, sym.type)
+        if sym.kind == "const":
+            return self.constant_value(sym)
+        if self.constants_only:
+            raise NotConstant(sym.name)
         if sym.kind == "uniform":
             if sym.type.is_sampler:
                 return SamplerRef(sym.name, _DIMS[sym.type.kind])
@@ -117,6 +121,8 @@ class ExpressionLowering(Builder):
 
     def index_value(self, e: A.Index) -> RValue:
         index = self.rvalue(e.index)
+        if self.constants_only and const_values(index) is None:
+            index = self.computed_constant_index(e.index)
         dynamic = const_values(index) is None
         base_ty = e.base.ty
         if dynamic and isinstance(e.base, A.Name) and e.base.ref.kind == "uniform" and base_ty.is_array:
@@ -150,6 +156,14 @@ class ExpressionLowering(Builder):
         if isinstance(base, list):
             return base[i]
         return compose(Src(Value(base.width), (i,)), base)
+
+    def computed_constant_index(self, index: A.Expr) -> Src:
+        """A constant expression's index computed by instructions (``W[N - 1]``): its value, so a
+        constant expression never needs a run-time index."""
+        value = self.constant_scalar(index)
+        if value is None:
+            raise NotConstant("index")
+        return const_src([value])
 
     def dynamic_column(self, m: Mat, index: Src) -> Src:
         """``m[i]`` of a computed matrix with ``i`` unknown: selects over the columns."""

@@ -13,6 +13,7 @@ from smcheck.diagnostics import Span
 from smcheck.frontend import glsl_ast as A
 from smcheck.ir import nodes as ir
 from smcheck.ir.lower.builder import Builder, Frame, RValue, SamplerRef, _key, _nodes
+from smcheck.ir.lower.constants import NotConstant
 from smcheck.ir.nodes import Block
 
 
@@ -67,6 +68,8 @@ class InliningLowering(Builder):
         return result
 
     def call_user(self, call: A.Call) -> RValue | None:
+        if self.constants_only:
+            raise NotConstant(call.callee)
         decl = call.ref.decl
         if decl is None or decl.body is None:
             raise self.fail(f"function '{call.callee}' has no definition", call, code="E-undefined")

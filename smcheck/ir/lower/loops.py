@@ -15,7 +15,7 @@ from typing import Callable
 from smcheck.frontend import glsl_ast as A
 from smcheck.ir import nodes as ir
 from smcheck.ir.lower.builder import Builder, _children, _nodes
-from smcheck.ir.lower.constants import _ast_const
+from smcheck.ir.lower.constants import ConstantScalar
 from smcheck.ir.lower.expressions import _FLIP
 from smcheck.ir.nodes import Block
 
@@ -32,10 +32,10 @@ class LoopLowering(Builder):
     def for_stmt(self, s: A.For) -> None:
         if s.init is not None:
             self.stmt(s.init)
-        trips = _trip_count(s)
-        bounded_by = _bounding_conjunct(s) if trips is None else None
+        trips = _trip_count(s, self.constant_scalar)
+        bounded_by = _bounding_conjunct(s, self.constant_scalar) if trips is None else None
         if bounded_by is not None:  # for (...; i < C && cond; ...): at most C trips
-            trips = _trip_count(s, bounded_by)
+            trips = _trip_count(s, self.constant_scalar, bounded_by)
         leaves = _can_leave(s.body) or bounded_by is not None
         loop = ir.Loop(Block(), Block(), None if trips is None or leaves else trips, trips, s.span)
 
@@ -71,32 +71,32 @@ class LoopLowering(Builder):
 MAX_COUNTED_TRIPS = 1 << 16
 
 
-def _bounding_conjunct(s: A.For) -> A.Expr | None:
+def _bounding_conjunct(s: A.For, value: ConstantScalar) -> A.Expr | None:
     """The conjunct of ``i < C && ...`` (either side, any depth) that alone bounds the loop."""
     pending = [s.cond]
     while pending:
         cond = pending.pop(0)
         if isinstance(cond, A.Binary) and cond.op == "&&":
             pending += [cond.left, cond.right]
-        elif cond is not s.cond and _trip_count(s, cond) is not None:
+        elif cond is not s.cond and _trip_count(s, value, cond) is not None:
             return cond
     return None
 
 
-def _trip_count(s: A.For, cond: A.Expr | None = None) -> int | None:
+def _trip_count(s: A.For, value: ConstantScalar, cond: A.Expr | None = None) -> int | None:
     """Iterations of ``for (i = C0; i <op> C1; i += C2)`` when ``i`` is not written in the body
     (``cond``, if given, stands for the loop's condition)."""
-    counter, start = _loop_init(s.init)
+    counter, start = _loop_init(s.init, value)
     cond = s.cond if cond is None else cond
     if counter is None or start is None or not isinstance(cond, A.Binary):
         return None
     if isinstance(cond.left, A.Name) and cond.left.ref is counter:
-        op, bound = cond.op, _ast_const(cond.right)
+        op, bound = cond.op, value(cond.right)
     elif isinstance(cond.right, A.Name) and cond.right.ref is counter:
-        op, bound = _FLIP.get(cond.op, cond.op), _ast_const(cond.left)
+        op, bound = _FLIP.get(cond.op, cond.op), value(cond.left)
     else:
         return None
-    step = _loop_step(s.step, counter)
+    step = _loop_step(s.step, counter, value)
     if bound is None or step is None or step == 0 or _writes(s.body, counter):
         return None
     test = {"<": lambda v: v < bound, "<=": lambda v: v <= bound, ">": lambda v: v > bound,
@@ -112,22 +112,22 @@ def _trip_count(s: A.For, cond: A.Expr | None = None) -> int | None:
     return count
 
 
-def _loop_init(init: A.Stmt | None) -> tuple[A.Symbol | None, float | None]:
+def _loop_init(init: A.Stmt | None, value: ConstantScalar) -> tuple[A.Symbol | None, float | None]:
     if isinstance(init, A.DeclStmt) and isinstance(init.decl, A.VarDecl) and len(init.decl.declarators) == 1:
         d = init.decl.declarators[0]
-        return d.ref, _ast_const(d.init)
+        return d.ref, value(d.init)
     if isinstance(init, A.ExprStmt) and isinstance(init.expr, A.Assign) and init.expr.op == "=" \
             and isinstance(init.expr.target, A.Name):
-        return init.expr.target.ref, _ast_const(init.expr.value)
+        return init.expr.target.ref, value(init.expr.value)
     return None, None
 
 
-def _loop_step(step: A.Expr | None, counter: A.Symbol) -> float | None:
+def _loop_step(step: A.Expr | None, counter: A.Symbol, value: ConstantScalar) -> float | None:
     if isinstance(step, (A.Postfix, A.Unary)) and step.op in ("++", "--") \
             and isinstance(step.operand, A.Name) and step.operand.ref is counter:
         return 1.0 if step.op == "++" else -1.0
     if isinstance(step, A.Assign) and isinstance(step.target, A.Name) and step.target.ref is counter:
-        amount = _ast_const(step.value)
+        amount = value(step.value)
         if amount is not None and step.op in ("+=", "-="):
             return amount if step.op == "+=" else -amount
     return None

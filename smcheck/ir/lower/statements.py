@@ -15,7 +15,7 @@ from smcheck.diagnostics import Span
 from smcheck.frontend import glsl_ast as A
 from smcheck.ir import nodes as ir
 from smcheck.ir.lower.builder import Builder, _children, _key, _nodes
-from smcheck.ir.lower.constants import _ast_const
+from smcheck.ir.lower.constants import ConstantScalar
 from smcheck.ir.lower.storage import _needs_storage
 from smcheck.ir.nodes import Block, Inst, Src
 from smcheck.ir.passes.util import const_src, negate
@@ -86,7 +86,7 @@ class StatementLowering(Builder):
         label matches or the case before it fell through (a flag local).
         """
         selector = self.scalar(self.rvalue(s.selector))
-        cases = _switch_cases(s)
+        cases = _switch_cases(s, self.constant_scalar)
         if _breaks_only_at_case_ends(cases):
             self.switch_chain(selector, cases, s)
         else:
@@ -172,7 +172,7 @@ class _Case:
     stmts: list[A.Stmt]
 
 
-def _switch_cases(s: A.Switch) -> list[_Case]:
+def _switch_cases(s: A.Switch, value: ConstantScalar) -> list[_Case]:
     cases: list[_Case] = []
     for stmt in s.body:
         if isinstance(stmt, A.CaseLabel):
@@ -181,7 +181,7 @@ def _switch_cases(s: A.Switch) -> list[_Case]:
             if stmt.value is None:
                 cases[-1].is_default = True
             else:
-                cases[-1].values.append(_ast_const(stmt.value))
+                cases[-1].values.append(value(stmt.value))
         elif cases:
             cases[-1].stmts.append(stmt)
     return cases

@@ -29,15 +29,16 @@ from smcheck.ir.lower.builder import (
     SamplerRef,
     _key,
 )
-from smcheck.ir.lower.constants import _ast_const
+from smcheck.ir.lower.constants import NotConstant
 from smcheck.ir.nodes import Inst, Src, Value
 from smcheck.ir.passes.util import compose, const_src, const_values, make_src
 
 
 def _needs_storage(sym: A.Symbol) -> bool:
-    """A ``const`` is folded into its readers, except an array: a loop may index it with its
-    counter before unrolling, so it also gets a slot (stored once; unused slots are removed)."""
-    return sym.const_value is None or sym.type.is_array
+    """A ``const`` is read through its value (``constants``), except that an array also gets a
+    slot: a loop may index it with its counter before unrolling (stored once; unused slots are
+    removed)."""
+    return sym.type.is_array
 
 
 class StorageLowering(Builder):
@@ -102,6 +103,8 @@ class StorageLowering(Builder):
         return Place(self.new_local(name, ty.rows))
 
     def symbol_storage(self, sym: A.Symbol, node: A.Node):
+        if self.constants_only:
+            raise NotConstant(sym.name)
         key = _key(sym)
         if key in self.storage:
             return self.storage[key]
@@ -211,7 +214,7 @@ class StorageLowering(Builder):
         if isinstance(expr, A.Index):
             if isinstance(expr.base, A.Name) and _key(expr.base.ref) in self.outputs:
                 key = _key(expr.base.ref)
-                const = _ast_const(expr.index)
+                const = self.constant_scalar(expr.index)
                 self.written_outputs.add(key)
                 self.written_outputs.add((key, int(const)) if const is not None else (key, "all"))
                 base = self.storage.get(key) or self.symbol_storage(expr.base.ref, expr.base)
