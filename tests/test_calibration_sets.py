@@ -1,0 +1,171 @@
+"""smcheck's budget against Microsoft's compiler on shaders this project did not write.
+
+Two sets, each with Microsoft d3dcompiler_47's verdicts and counts recorded as goldens by
+``benchmarks/refcompile_collect.py`` (CI has no Wine):
+
+* ``realworld`` -- tests/calibration/realworld/: fragment shaders from public packages (three,
+  babylonjs, luma.gl, pixi, glumpy, vispy), docs/calibration-corpus.md;
+* ``generated`` -- programs of ``smcheck.tools.shadergen`` (docs/generator.md), regenerated from
+  their seeds.
+
+CI measures every STRIDE-th shader of each set (``SMCHECK_CALIBRATION_FULL=1``: all of them).
+
+Per set and profile the test prints (``pytest -s``) the verdict agreement, the median and 95th
+percentile of |smcheck - Microsoft| total slots (ps_2_0: the validator's exact total; ps_3_0: the
+disassembler's comment line), the front-end rejections and the worst shaders.  The issue's targets
+(100 % verdicts, median <= 1 slot, p95 <= 10 %) are printed next to the figures; the assertions are
+a ratchet at the level measured when the floor was last raised (docs/cost-model.md, "Accuracy per
+set"), so the model cannot silently get worse while it closes the gap.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import json
+import os
+import statistics
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+GOLDEN = ROOT / "tests" / "golden" / "refcompile"
+PROFILES = ("ps_2_0", "ps_3_0")
+REF_TOTAL = {"ps_2_0": "total", "ps_3_0": "approx_total"}
+#: CI measures every STRIDE-th shader of a set (SMCHECK_CALIBRATION_FULL=1: every one)
+STRIDE = {"realworld": 2, "generated": 8}
+
+#: (set, profile) -> (min verdict agreement, max median |delta| slots, max p95 |delta| fraction, max internal errors)
+RATCHET = {
+    ("realworld", "ps_2_0"): (0.85, 3.0, 0.50, 2),
+    ("realworld", "ps_3_0"): (0.85, 3.0, 0.50, 2),
+    ("generated", "ps_2_0"): (0.75, 5.0, 0.60, 2),
+    ("generated", "ps_3_0"): (0.75, 5.0, 0.60, 2),
+}
+TARGET = (1.0, 1.0, 0.10)
+
+
+@dataclass
+class Row:
+    key: str
+    profile: str
+    ref: dict
+    fits: bool | None  # None: the front end rejected the shader (no verdict)
+    total: int | None
+    crash: str | None = None  # an internal error: a bug, reported and counted
+
+    @property
+    def ms_verdict(self) -> bool | None:
+        if not self.ref["compiled"] and self.ref.get("refused_by") != "reference compiler":
+            return None  # the GLSL -> HLSL toolchain failed: Microsoft never saw it
+        return bool(self.ref["compiled"])
+
+    @property
+    def delta(self) -> int | None:
+        ref_total = self.ref.get(REF_TOTAL[self.profile])
+        if not self.ref["compiled"] or ref_total is None or self.total is None:
+            return None
+        return self.total - ref_total
+
+    @property
+    def fraction(self) -> float | None:
+        ref_total = self.ref.get(REF_TOTAL[self.profile])
+        return None if self.delta is None else abs(self.delta) / max(ref_total, 1)
+
+
+def _entries(set_name: str) -> list[tuple[str, dict]]:
+    shaders = json.loads((GOLDEN / f"{set_name}.json").read_text())["shaders"]
+    items = sorted(shaders.items())
+    if not os.environ.get("SMCHECK_CALIBRATION_FULL"):
+        items = items[::STRIDE[set_name]]
+    return items
+
+
+def _measure(job: tuple[str, str, dict]) -> list[Row]:
+    """Both profiles of one shader (in a worker process)."""
+    from smcheck.d3d9 import budget
+
+    set_name, key, entry = job
+    if set_name == "generated":
+        import tempfile
+
+        from smcheck.tools import shadergen
+
+        seed, version = key.split(":")
+        folder = Path(tempfile.mkdtemp(prefix="smcheck-cal-"))
+        path = folder / f"gen_{seed}_{version}.frag"
+        path.write_text(shadergen.generate(int(seed), version))
+    else:
+        path = ROOT / key
+    rows = []
+    for profile in PROFILES:
+        try:
+            result = budget.check_file(path, profile)
+        except Exception as exc:  # an smcheck bug: the row says which, the test counts them
+            rows.append(Row(key, profile, entry["profiles"][profile], None, None, f"{type(exc).__name__}: {exc}"))
+            continue
+        front_end_failed = result.counts is None and not result.violations
+        rows.append(Row(key, profile, entry["profiles"][profile], None if front_end_failed else result.fits,
+                        None if result.counts is None else result.counts.total))
+    return rows
+
+
+def measure_set(set_name: str) -> list[Row]:
+    jobs = [(set_name, key, entry) for key, entry in _entries(set_name)]
+    with concurrent.futures.ProcessPoolExecutor(max_workers=min(2, os.cpu_count() or 1)) as pool:
+        return [row for rows in pool.map(_measure, jobs, chunksize=8) for row in rows]
+
+
+@dataclass
+class Figures:
+    verdicts: int
+    agree: float
+    rejected: int
+    compared: int
+    median: float
+    p95: float
+    crashes: int
+
+    @classmethod
+    def of(cls, rows: list[Row]) -> Figures:
+        judged = [r for r in rows if r.ms_verdict is not None and r.fits is not None]
+        deltas = [r for r in rows if r.delta is not None]
+        abs_deltas = sorted(abs(r.delta) for r in deltas)
+        fractions = sorted(r.fraction for r in deltas)
+        p95 = fractions[min(len(fractions) - 1, int(0.95 * len(fractions)))] if fractions else 0.0
+        return cls(len(judged), sum(r.fits == r.ms_verdict for r in judged) / max(len(judged), 1),
+                   sum(r.fits is None for r in rows), len(deltas),
+                   statistics.median(abs_deltas) if abs_deltas else 0.0, p95, sum(r.crash is not None for r in rows))
+
+
+def report(set_name: str, profile: str, rows: list[Row], figures: Figures) -> str:
+    worst = sorted((r for r in rows if r.delta is not None), key=lambda r: -r.fraction)[:5]
+    lines = [f"{set_name} {profile}: verdicts agree {figures.agree:.1%} of {figures.verdicts}, "
+             f"front end rejected {figures.rejected}, totals over {figures.compared}: median |delta| "
+             f"{figures.median:g} slots, p95 {figures.p95:.1%} (target: 100 %, <= 1, <= 10 %)"]
+    lines += [f"    {r.key}: smcheck {r.total} vs Microsoft {r.ref[REF_TOTAL[profile]]}" for r in worst]
+    lines += [f"    internal error on {r.key}: {r.crash[:160]}" for r in rows if r.crash is not None]
+    return "\n".join(lines)
+
+
+@pytest.fixture(scope="module", params=["realworld", "generated"])
+def calibration(request):
+    if not (GOLDEN / f"{request.param}.json").exists():
+        pytest.fail(f"tests/golden/refcompile/{request.param}.json is missing")
+    return request.param, measure_set(request.param)
+
+
+@pytest.mark.parametrize("profile", PROFILES)
+def test_accuracy_on_shaders_others_wrote(calibration, profile):
+    set_name, rows = calibration
+    rows = [r for r in rows if r.profile == profile]
+    figures = Figures.of(rows)
+    print("\n" + report(set_name, profile, rows, figures), file=sys.stderr)
+    min_agree, max_median, max_p95, max_crashes = RATCHET[(set_name, profile)]
+    assert figures.crashes <= max_crashes, report(set_name, profile, rows, figures)
+    assert figures.verdicts > 0 and figures.compared > 0
+    assert figures.agree >= min_agree, report(set_name, profile, rows, figures)
+    assert figures.median <= max_median, report(set_name, profile, rows, figures)
+    assert figures.p95 <= max_p95, report(set_name, profile, rows, figures)
