@@ -427,8 +427,9 @@ def test_two_constant_registers_in_one_instruction_cost_a_mov():
 
 
 def test_ps30_counted_loop_counter_is_free_like_rep():
-    loop = ("#version 120\nvarying float t;\nvoid main() { float s = 0.0;\n"
-            "for (int i = 0; i < 8; ++i)\n{ s += t * BODY; }\ngl_FragColor = vec4(s); }")
+    # a fetch keeps the loop a rep (fxc unrolls arithmetic loops: flowrules)
+    loop = ("#version 120\nvarying float t; uniform sampler2D tex;\nvoid main() { float s = 0.0;\n"
+            "for (int i = 0; i < 8; ++i)\n{ s += texture2D(tex, vec2(t)).x * BODY; }\ngl_FragColor = vec4(s); }")
     plain = _counts_of(loop.replace("BODY", "2.0"), "ps_3_0")
     uses_i = _counts_of(loop.replace("BODY", "float(i)"), "ps_3_0")
     assert plain.line_slots[("t.frag", 4)] == 5  # rep + endrep; no compare, break or add for i

@@ -160,8 +160,8 @@ def test_counted_loop_gets_trip_count_and_unrolls():
     program = compile_program(fe, "ps_2_0", check_each_pass=True)
     assert run_ir(program)["color0"][0] == 10.0
     assert not [i for i in ir.walk(program.body) if isinstance(i, ir.Loop)]
-    kept = compile_program(fe, "ps_3_0", check_each_pass=True)
-    assert [i for i in ir.walk(kept.body) if isinstance(i, ir.Loop)]
+    unrolled = compile_program(fe, "ps_3_0", check_each_pass=True)  # arithmetic: fxc unrolls it too
+    assert not [i for i in ir.walk(unrolled.body) if isinstance(i, ir.Loop)]
 
 
 def test_loop_with_data_dependent_break_is_predicated():
@@ -225,7 +225,10 @@ def test_switch_without_fallthrough_is_an_if_chain_with_one_select_per_case():
     # int(x)'s truncation, one select per case but the default, and the two compares of
     # "case 1: case 2:" (joined by max) used as numbers
     assert ops_of(program).count("cmp") == 1 + 3 + 2
-    fell = build(SWITCH_FALLTHROUGH, decls + " varying float y;", profile="ps_3_0", version="#version 130")
+    from smcheck.ir.lower import lower_program
+
+    fe = compile_source(f"#version 130\n{decls} varying float y;\nvoid main() {{\n{SWITCH_FALLTHROUGH}\n}}\n", "t.frag")
+    fell = lower_program(fe.unit)  # (fxc unrolls a loop that runs once, in ps_3_0 too)
     assert [i for i in ir.walk(fell.body) if isinstance(i, ir.Loop)]  # the loop-once that break leaves
 
 
@@ -409,8 +412,10 @@ def test_a_ternary_whose_arm_marches_becomes_a_branch():
     program = compile_program(fe, "ps_2_0", check_each_pass=True)
     for x, expected in ((0.6, 0.75), (0.2, -1.0), (5.0, 2.0)):
         assert run_ir(program, {"x": [x]})["color0"][0] == expected
+    # ps_3_0: fxc unrolls the arithmetic march; the unrolled arm outweighs what it flattens, so
+    # the branch stays (its listing: if_lt / else / endif around the unrolled march)
     kept = compile_program(fe, "ps_3_0", check_each_pass=True)
-    assert any(isinstance(i, ir.If) and _loops(ir.Program(i.then)) for i in kept.body.items)
+    assert not _loops(kept) and [i for i in kept.body.items if isinstance(i, ir.If)]
 
 
 def test_a_ternary_without_a_loop_stays_a_select():

@@ -103,6 +103,6 @@ def test_pass_case(path, request):
 def test_every_pass_module_has_a_case():
     from smcheck.ir import passes
 
-    modules = {p.stem for p in Path(passes.__file__).parent.glob("*.py")} - {"__init__", "util", "ranges"}
+    modules = {p.stem for p in Path(passes.__file__).parent.glob("*.py")} - {"__init__", "util", "ranges", "flowrules"}
     covered = {name for path in CASES for name in read_case(path).passes}
     assert modules <= covered, f"passes without a text case in tests/passes/: {sorted(modules - covered)}"

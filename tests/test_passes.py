@@ -542,15 +542,20 @@ def test_pipelines_per_profile():
         pipeline_for("ps_1_4")
 
 
-def _counted_loop(trips, indexed):
-    """for (i = 0; i < trips; ++i) { x = arr[i] or x = 1 }: the shape the lowering produces."""
+def _counted_loop(trips, indexed, fetch=False):
+    """for (i = 0; i < trips; ++i) { x = arr[i] or x = 1; (t = texture(s, uv)) }: the shape the
+    lowering produces."""
     b = Builder()
-    i, arr, x = Local("i", 1), Local("arr", 1, array=4), Local("x", 1)
-    b.program.locals += [i, arr, x]
+    i, arr, x, t = Local("i", 1), Local("arr", 1, array=4), Local("x", 1), Local("t", 4)
+    b.program.locals += [i, arr, x, t]
+    uv = b.input("uv", 2) if fetch else None
+    b.program.samplers["s"] = ir.SamplerInfo("s", "2d")
     body = Block()
     b.block.items.append(Inst("store", (const(0.0),), attrs={"local": i}))
     b.block = body
     k = b.op("load", width=1, local=i)
+    if fetch:
+        b.block.items.append(Inst("store", (b.op("texld", uv, width=4, sampler="s", dim="2d"),), attrs={"local": t}))
     if indexed:
         b.block.items.append(Inst("store", (b.op("load", k, width=1, local=arr),), attrs={"local": x}))
     else:
@@ -564,9 +569,11 @@ def _counted_loop(trips, indexed):
     return b
 
 
-@pytest.mark.parametrize("trips,indexed,unrolled", [(2, True, True), (7, True, False), (2, False, False)])
-def test_ps30_unrolls_only_short_loops_that_index_an_array(trips, indexed, unrolled):
-    b = _counted_loop(trips, indexed)
+@pytest.mark.parametrize("trips,indexed,fetch,unrolled", [
+    (2, True, True, True), (7, True, True, False), (2, False, True, False),  # a fetch keeps the rep ...
+    (7, False, False, True), (7, True, False, True)])  # ... arithmetic loops fxc unrolls (flowrules)
+def test_ps30_unrolls_arithmetic_loops_and_short_loops_that_index_an_array(trips, indexed, fetch, unrolled):
+    b = _counted_loop(trips, indexed, fetch)
     unroll.run(b.program, context_for("ps_3_0"))
     assert any(isinstance(item, Loop) for item in b.program.body.items) is not unrolled
 
@@ -793,10 +800,10 @@ def test_powsplit_shares_the_multiply_of_a_vector_pow():
     b = Builder()
     x = b.input("x", 3)
     s = b.input("s", 1)
-    b.output(b.op("add", b.op("pow", x, const(0.5)), b.op("pow", s, const(3.0))))
+    b.output(b.op("add", b.op("pow", x, const(1.5)), b.op("pow", s, const(2.5))))
     run(powsplit, b.program)
     assert ops(b.program) == ["input", "input", "log", "mul", "exp", "pow", "add", "output"]
-    assert evaluate(b.program, {"x": [4.0, 9.0, 16.0], "s": [2.0]}) == pytest.approx([10.0, 11.0, 12.0])
+    assert evaluate(b.program, {"x": [4.0, 9.0, 16.0], "s": [4.0]}) == pytest.approx([40.0, 59.0, 96.0])
 
 
 def _three_thresholds():

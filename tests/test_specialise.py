@@ -76,7 +76,9 @@ def test_a_uniform_switch_removes_the_feature_branch(tmp_path):
     assert generic.fits and special.fits
     assert generic.counts.executed_max > special.counts.executed_max
     assert generic.counts.texture > special.counts.texture
-    assert any(item.startswith("loop at line 15") for item in special.removed), special.removed
+    # the march takes gradients and can break, so fxc unrolls it (X3553): its 16 reads go
+    assert any(item.startswith("16 texture reads of normalBumpMap, line 17") for item in special.removed), \
+        special.removed
     switched_on, on = check_scene(write_scene(tmp_path, "useShadow = true", name="on.toml"))
     assert not any(item.startswith("loop at") for item in on.removed)  # the march stays when on
     assert on.counts.texture == switched_on.counts.texture

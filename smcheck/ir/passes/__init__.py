@@ -4,12 +4,13 @@ Every pass is ``run(program, ctx) -> bool`` (True if it changed anything) and is
 (tests/test_passes.py); :func:`run_pipeline` can check the IR after every pass and names the pass
 that broke it.  The pipelines (docs/ir.md explains the order):
 
-* without flow control (ps_2_0 / ps_2_a / ps_2_b): specialise, cleanup*, unroll, cleanup*,
+* without flow control (ps_2_0 / ps_2_a / ps_2_b): specialise, cleanup*, loopcount, cleanup*, unroll, cleanup*,
   ifconvert, cleanup*, dotrows, selects, powsplit, madfuse, modifiers, cleanup*, schedule.  No If
   or Loop survives.
-* with flow control (ps_3_0): the same without schedule, but unroll only takes the loops that
-  index a local array (no relative addressing of temps); ifconvert only flattens Ifs free of loops
-  and breaks, the _abs source modifier is used where the profile has it, and where the profile's
+* with flow control (ps_3_0): the same without schedule, but unroll only takes the loops fxc
+  unrolls and the short loops that index a local array (no relative addressing of temps), and
+  ifconvert only flattens the Ifs free of loops and breaks that fxc flattens (``flowrules``); the
+  _abs source modifier is used where the profile has it, and where the profile's
   ``vectorise`` rule says so, vectorise packs narrow instructions into vec4 ones (then cleanup*).
 
 What a profile has (flow control, the _abs modifier, vectorising) is read from its
@@ -26,8 +27,8 @@ from typing import Callable
 
 from smcheck.d3d9.profiles import Profile, get_profile, names
 from smcheck.ir import nodes as ir
-from smcheck.ir.passes import (copyprop, cse, dce, dotrows, fold, ifconvert, madfuse, mem2reg, modifiers, powsplit, schedule,
-               selects, specialise, unroll, vectorise)
+from smcheck.ir.passes import (copyprop, cse, dce, dotrows, fold, ifconvert, loopcount, madfuse, mem2reg, modifiers,
+               powsplit, schedule, selects, specialise, unroll, vectorise)
 from smcheck.ir.passes.util import PassContext
 
 Pass = Callable[[ir.Program, PassContext], bool]
@@ -52,7 +53,7 @@ def pipeline_for(profile: str | Profile) -> list:
     """The stages for ``profile`` (a name or a Profile): pass modules, or tuples of modules run to a
     fixed point."""
     facts = _profile(profile)
-    stages: list = [specialise, CLEANUP, unroll, CLEANUP]  # with flow control: only loops that index arrays
+    stages: list = [specialise, CLEANUP, loopcount, CLEANUP, unroll, CLEANUP]  # with flow control: fxc's choice
     stages += [ifconvert, CLEANUP, dotrows, selects, powsplit, madfuse, modifiers, CLEANUP]
     if facts.rules.vectorise:
         stages += [vectorise, CLEANUP]

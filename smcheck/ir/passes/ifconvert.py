@@ -1,7 +1,10 @@
 """If-conversion: both sides of an If are computed, and each local they write gets one select.
 
-For the profiles without flow control every If goes; ps_3_0 flattens the Ifs that hold no loop and
-no break / continue / return (as fxc does unless told ``[branch]``) and keeps the rest.
+For the profiles without flow control every If goes.  With flow control (ps_3_0) an If that holds
+a loop or a break / continue / return stays, and so does one that fxc keeps as a branch
+(:func:`~smcheck.ir.passes.flowrules.flattens`: an arithmetic If heavier than 48 ``mad``s, or one
+that fetches a texture at a raw interpolant, at a bias or an explicit LOD); the rest are
+flattened.
 
 Each side runs on private copies ("shadows") of the plain locals it writes, started from the
 locals' values on entry; where the sides join, each such local takes ``cmp(-c, else, then)`` over
@@ -20,19 +23,31 @@ this into plain SSA code.
 
 from __future__ import annotations
 
-from smcheck.ir import nodes as ir
 from smcheck.diagnostics import SmcheckError
+from smcheck.ir import nodes as ir
 from smcheck.ir.nodes import Block, Break, Continue, If, Inst, Local, Loop, Return, Src
-from smcheck.ir.passes.util import PassContext, child_blocks, const_src, contains, negate, new_inst, widen
+from smcheck.ir.passes import flowrules
+from smcheck.ir.passes.util import (
+    PassContext,
+    child_blocks,
+    const_src,
+    contains,
+    definitions,
+    negate,
+    new_inst,
+    widen,
+)
 
 NAME = "ifconvert"
 
 
 def run(program: ir.Program, ctx: PassContext) -> bool:
-    return _convert_block(program.body, ctx, program, set())
+    producers = definitions(program) if ctx.flow_control else {}
+    return _convert_block(program.body, ctx, program, set(), producers)
 
 
-def _convert_block(block: Block, ctx: PassContext, program: ir.Program, shadows: set[Local]) -> bool:
+def _convert_block(block: Block, ctx: PassContext, program: ir.Program, shadows: set[Local],
+                   producers: dict) -> bool:
     """``shadows`` collects the shadow locals made so far: each is dead after its own If's join,
     so an enclosing If must not merge it again (that doubled the locals per nesting level and
     made an else-if chain exponential)."""
@@ -40,8 +55,8 @@ def _convert_block(block: Block, ctx: PassContext, program: ir.Program, shadows:
     items: list = []
     for item in block.items:
         for child in child_blocks(item):  # innermost Ifs first
-            changed |= _convert_block(child, ctx, program, shadows)
-        if isinstance(item, If) and _convertible(item, ctx):
+            changed |= _convert_block(child, ctx, program, shadows, producers)
+        if isinstance(item, If) and _convertible(item, ctx, producers):
             items += _flatten(item, program, shadows)
             changed = True
             continue
@@ -50,13 +65,13 @@ def _convert_block(block: Block, ctx: PassContext, program: ir.Program, shadows:
     return changed
 
 
-def _convertible(item: If, ctx: PassContext) -> bool:
+def _convertible(item: If, ctx: PassContext, producers: dict) -> bool:
     leaves = (Loop, Break, Continue, Return)
     if contains(item.then, leaves) or contains(item.otherwise, leaves):
         if not ctx.flow_control:
             raise SmcheckError.at(item.span, "internal: control flow left inside an If after unrolling")
         return False
-    return True
+    return not ctx.flow_control or flowrules.flattens(item, producers)
 
 
 def _flatten(item: If, program: ir.Program, made: set[Local]) -> list:

@@ -1,10 +1,12 @@
-"""Full loop unrolling for the profiles without flow control (ps_2_0, ps_2_a, ps_2_b).
+"""Full loop unrolling: every loop in the profiles without flow control (ps_2_0, ps_2_a, ps_2_b).
 
-In ps_3_0 only short loops (at most ``PS30_UNROLL_TRIPS`` iterations) that index a local array
-with the counter are unrolled.  Temps ``r#`` have no relative addressing in D3D9; fxc unrolls the
-2-trip Gaussian kernel of ``v120_const_arrays_kernel`` but keeps the 7-trip loop of
+In ps_3_0 the loops fxc unrolls (:func:`~smcheck.ir.passes.flowrules.unrolls`: a loop that runs
+once, an arithmetic loop, a loop that takes a gradient and can leave early, where fxc must
+unroll, X3553), and short loops (at most ``PS30_UNROLL_TRIPS`` iterations) that index a local
+array with the counter.  Temps ``r#`` have no relative addressing in D3D9; fxc unrolls the 2-trip
+Gaussian kernel of ``v120_const_arrays_kernel`` but keeps the 7-trip loop of
 ``v330_pom_soft_shadow`` as ``rep`` and reads its array through a compare/select chain (which
-the cost model charges).
+the cost model charges).  A loop fxc must unroll but cannot count is refused as fxc refuses it.
 
 A loop with a known trip count (or a known bound, ``max_trips``) is replaced by that many copies of
 its body and continuing block, each with fresh Values.  A loop whose count cannot be known is a
@@ -13,7 +15,11 @@ located error, worded as Microsoft's compiler words it (X3511).
 ``break`` and ``continue`` become predication: a local ``active`` (cleared by break) and ``go``
 (this iteration still running) guard every statement with an effect (stores, texkill, nested
 Ifs), so the following if-conversion turns them into selects.  Pure instructions stay unguarded:
-the profile computes them anyway, and their Values stay visible to the rest of the body::
+the profile computes them anyway, and their Values stay visible to the rest of the body.  The
+continuing block runs unguarded when the locals it writes are read nowhere after the loop (the
+``for`` counter): after a break no guarded work reads them, so each copy keeps its counter a
+constant, as fxc's unrolled copies do (a ``return`` in a counted march must not make the
+coordinates of the later copies depend on earlier fetches)::
 
     loop max=2 {                          store $active, 1.0
       if %c { break }            ->       %a = load $active ; store $go, %a
@@ -25,11 +31,19 @@ the profile computes them anyway, and their Values stay visible to the rest of t
 
 from __future__ import annotations
 
-from smcheck.ir import nodes as ir
 from smcheck.diagnostics import SmcheckError
+from smcheck.ir import nodes as ir
 from smcheck.ir.nodes import Block, Break, Continue, If, Inst, Local, Loop, Return, Src
 from smcheck.ir.ops import OPS
-from smcheck.ir.passes.util import PassContext, child_blocks, clone_block, const_src, const_values, contains
+from smcheck.ir.passes import flowrules
+from smcheck.ir.passes.util import (
+    PassContext,
+    child_blocks,
+    clone_block,
+    const_src,
+    const_values,
+    contains,
+)
 
 NAME = "unroll"
 PS30_UNROLL_TRIPS = 3  # measured: 2 trips unrolled by fxc, 4, 7 and 11 kept as rep
@@ -38,8 +52,16 @@ X3511 = "unable to unroll loop, loop does not appear to terminate in a timely ma
 
 
 def run(program: ir.Program, ctx: PassContext) -> bool:
-    wanted = indexes_local_array if ctx.flow_control else (lambda loop: True)
+    wanted = fxc_unrolls if ctx.flow_control else (lambda loop: True)
     return _unroll_block(program.body, program, wanted)
+
+
+def fxc_unrolls(loop: Loop) -> bool:
+    """The ps_3_0 choice: fxc's (``flowrules``), or a short loop that indexes a local array."""
+    if flowrules.trip_bound(loop) is None and flowrules.must_unroll(loop):
+        raise SmcheckError.at(loop.span, f"{X3511} (gradient instructions in a loop that can break must be "
+                              "unrolled, X3553)", code="X3511")
+    return flowrules.unrolls(loop) or indexes_local_array(loop)
 
 
 def indexes_local_array(loop: Loop) -> bool:
@@ -88,21 +110,50 @@ def _unroll_masked(loop: Loop, count: int, program: ir.Program) -> list:
     active = Local("active", 1)
     go = Local("go", 1)
     program.locals += [active, go]
-    flags = _Flags(active, go, loop.span)
+    flags = _Flags(active, go, loop, continues=contains(loop.body, (Continue,)))
     items: list = [flags.store(active, 1.0)]
+    free_step = _private_step(loop, program)
     for _ in range(count):
         a = flags.load(active)
         items += [a, Inst("store", (Src(a.result),), attrs={"local": go}, span=loop.span)]
         items += flags.guard_each(clone_block(loop.body, {}).items)
-        if loop.continuing.items:
+        if free_step:
+            items += clone_block(loop.continuing, {}).items
+        elif loop.continuing.items:
             a2 = flags.load(active)
             items += [a2, If(Src(a2.result), clone_block(loop.continuing, {}), span=loop.span)]
     return items
 
 
+def _plain_break(node: If) -> bool:
+    return len(node.then.items) == 1 and isinstance(node.then.items[0], Break) and not node.otherwise.items
+
+
+def _private_step(loop: Loop, program: ir.Program) -> bool:
+    """The continuing block has no effect but stores to locals nobody reads after the loop."""
+    inside = {id(i) for b in (loop.body, loop.continuing) for i in ir.instructions(b)}
+    steps = list(ir.walk(loop.continuing))
+    if not all(isinstance(i, Inst) and (OPS[i.op].pure or i.op == "store") for i in steps):
+        return False
+    written = {i.attrs["local"] for i in steps if i.op == "store"}
+    return not any(i.op == "load" and i.attrs.get("local") in written and id(i) not in inside
+                   for i in ir.instructions(program.body))
+
+
 class _Flags:
-    def __init__(self, active: Local, go: Local, span):
-        self.active, self.go, self.span = active, go, span
+    def __init__(self, active: Local, go: Local, loop: Loop, continues: bool):
+        self.active, self.go, self.span, self.loop = active, go, loop.span, loop
+        self.continues = continues  # without a continue, go and active are equal all through a trip
+
+    def own_condition(self, node: If) -> bool:
+        """``node`` is the loop's own condition, ``if (!cond) break`` (its Break carries the loop
+        statement's span), in a loop without ``continue``: it needs no guard, because clearing
+        flags that are clear already changes nothing.  fxc's unrolled code pays one select for a
+        ``for`` / ``while`` condition (v330 ``i < 16 && lit > 0.0``: one ``cmp`` a trip) but two
+        for an ``if (c) break;`` in the body (the break's select, then the trip's), as the
+        guarded form here does."""
+        return (_plain_break(node) and not self.continues and node.then.items[0].span is not None
+                and node.then.items[0].span == self.loop.span)
 
     def load(self, local: Local) -> Inst:
         return Inst("load", (), ir.Value(1, local.name), attrs={"local": local}, span=self.span)
@@ -117,6 +168,9 @@ class _Flags:
         for item in items:
             if isinstance(item, Inst) and OPS[item.op].pure:
                 out.append(item)
+                continue
+            if isinstance(item, If) and self.own_condition(item):
+                out += self.mask([item])  # clearing flags that are clear already changes nothing
                 continue
             g = self.load(self.go)
             out += [g, If(Src(g.result), Block(self.mask([item])), span=self.span)]
