@@ -76,11 +76,12 @@ class Frame:
     """One function being inlined."""
 
     name: str
-    wrapper: bool  # body runs inside a loop-once, left by break on return
+    wrapper: bool  # has a return before its end: the result lives in ``ret``, ``flag`` says returned
     ret: Any = None  # place tree of the return value (wrapper functions)
     tail_value: Any = None
-    flag: Local | None = None  # set by a return inside an inner loop
-    base_depth: int = 0
+    flag: Local | None = None  # 1.0 once a return ran (wrapper functions)
+    base_depth: int = 0  # the loop depth the body starts at: deeper returns also leave their loop
+    returns: int = 0  # the returns lowered so far (a loop after which it grew may have returned)
 
 
 _DIMS = {"sampler2D": "2d", "samplerCube": "cube", "sampler3D": "3d"}

@@ -1,10 +1,14 @@
 """User functions, inlined at every call (D3D9 pixel shaders have no practical calls).
 
 Each parameter gets fresh storage, ``in`` / ``inout`` arguments are stored into it, and ``out`` /
-``inout`` ones are copied back after the body.  A body whose ``return`` is not its last statement
-runs inside a loop-once left by ``break`` (:class:`~smcheck.ir.lower.builder.Frame` ``wrapper``),
-its result in a local; a ``return`` inside an inner loop also sets a flag that the code after
-each inner loop checks.  ``main`` is inlined the same way.
+``inout`` ones are copied back after the body.  A body with a ``return`` before its end
+(:class:`~smcheck.ir.lower.builder.Frame` ``wrapper``) keeps its result in a local and a
+"returned" flag, and the statements after a return are restructured as fxc's listings show
+(``statements.StatementLowering.stmt_list``): the rest of a block goes into the arm of an ``if``
+that does not return, so guard clauses and nested ifs that return become one select chain.  A
+``return`` inside a loop sets the flag and breaks; after a loop that may have returned, an
+enclosing loop breaks too and straight code is guarded by the flag.  ``main`` is inlined the
+same way.
 """
 
 from __future__ import annotations
@@ -14,7 +18,7 @@ from smcheck.frontend import glsl_ast as A
 from smcheck.ir import nodes as ir
 from smcheck.ir.lower.builder import Builder, Frame, RValue, SamplerRef, _key, _nodes
 from smcheck.ir.lower.constants import NotConstant
-from smcheck.ir.nodes import Block
+from smcheck.ir.passes.util import const_src
 
 
 class InliningLowering(Builder):
@@ -44,14 +48,11 @@ class InliningLowering(Builder):
         self.frames.append(frame)
         try:
             if wrapper:
-                loop = ir.Loop(Block(), Block(), None, 1, span)
-                self.loop_depth += 1
                 frame.base_depth = self.loop_depth
-                try:
-                    loop.body = self.nested(lambda: (self.stmt(decl.body), self.block.items.append(ir.Break(span))))
-                finally:
-                    self.loop_depth -= 1
-                self.block.items.append(loop)
+                frame.flag = self.new_local(f"{decl.name}.returned", 1)
+                self.block.items.append(ir.Inst("store", (const_src([0.0]),), None, attrs={"local": frame.flag},
+                                                span=span))  # here, not once: the call may sit in a loop
+                self.stmt(decl.body)
                 result = self.read_place(frame.ret) if frame.ret is not None else None
             else:
                 self.stmt(decl.body)

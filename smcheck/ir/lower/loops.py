@@ -4,8 +4,10 @@ The exit test stays in the IR (``if (i >= C1) break``), with the compare inverte
 negated.  ``for (i = C0; i op C1; i += C2)`` where nothing in the body writes ``i`` gets
 ``max_trips`` = its iteration count, and so does ``i op C1 && cond`` (any conjunct of that form);
 ``trip_count`` only when the body also cannot leave early and the condition has no other
-conjunct.  ``while`` and ``do`` loops get no count.  After a loop inside an inlined function with
-a ``return`` in it, the code checks the function's "returned" flag and leaves too.
+conjunct.  ``while`` and ``do`` loops get no count here (the ``loopcount`` pass counts those
+whose counter it can follow).  A loop that may have returned from its function is followed, in
+an enclosing loop of the same function, by a check of the function's "returned" flag that
+leaves that loop too.
 """
 
 from __future__ import annotations
@@ -54,6 +56,8 @@ class LoopLowering(Builder):
             self.loop(loop, lambda: (self.exit_unless(cond, node), self.stmt(body)), lambda: None)
 
     def loop(self, loop: ir.Loop, body: Callable, continuing: Callable) -> None:
+        frame = self.frames[-1] if self.frames else None
+        returns_before = frame.returns if frame is not None else 0
         self.loop_depth += 1
         try:
             loop.body = self.nested(body)
@@ -62,9 +66,8 @@ class LoopLowering(Builder):
             self.loop_depth -= 1
         self.span = loop.span
         self.block.items.append(loop)
-        frame = self.frames[-1] if self.frames else None
-        if frame is not None and frame.flag is not None and self.loop_depth >= frame.base_depth:
-            flag = self.emit("load", (), 1, local=frame.flag)
+        if frame is not None and frame.returns > returns_before and self.loop_depth > frame.base_depth:
+            flag = self.emit("load", (), 1, local=frame.flag)  # returned inside: leave this loop too
             self.block.items.append(ir.If(flag, Block([ir.Break(loop.span)]), Block(), loop.span))
 
 

@@ -27,8 +27,7 @@ class StatementLowering(Builder):
     def stmt(self, s: A.Stmt) -> None:
         self.span = s.span
         if isinstance(s, A.Block):
-            for inner in s.stmts:
-                self.stmt(inner)
+            self.stmt_list(s.stmts)
         elif isinstance(s, A.DeclStmt):
             if isinstance(s.decl, A.VarDecl):
                 self.local_decl(s.decl)
@@ -55,6 +54,52 @@ class StatementLowering(Builder):
             self.switch_stmt(s)
         else:
             raise self.fail(f"unsupported statement {type(s).__name__}", s)
+
+    def stmt_list(self, stmts) -> None:
+        """Statements in order; after one that may return, the rest runs only where it did not.
+
+        fxc's listings (docs/cost-model.md, "Early returns") show the rest of a block going into
+        the arm of an ``if`` that does not return, so a guard clause costs one select per
+        result and no "returned" flag::
+
+            if (x < 0.25) return a;          ->   if (x < 0.25) { result = a }
+            if (x < 0.5) return b;                else if (x < 0.5) { result = b }
+            return c;                             else { result = c }
+
+        Inside a loop of the function a return breaks (``return_stmt``).  At the function's own
+        level a statement that returns on some paths only (a loop, a switch, an ``if`` whose arms
+        both may fall through) is followed by the rest guarded by the "returned" flag.
+        """
+        frame = self.frames[-1] if self.frames else None
+        for n, s in enumerate(stmts):
+            if frame is None or not frame.wrapper or not _returns_inside(s):
+                self.stmt(s)
+                continue
+            rest = list(stmts[n + 1:])
+            if isinstance(s, A.If) and (_always_returns(s.then) or _always_returns(s.otherwise)):
+                self.if_with_rest(s, rest)
+                return
+            self.stmt(s)
+            if rest and not _always_returns(s) and self.loop_depth == frame.base_depth:
+                self.span = s.span
+                returned = self.emit("load", (), 1, local=frame.flag)
+                otherwise = self.nested(lambda rest=rest: self.stmt_list(rest))
+                self.block.items.append(ir.If(returned, Block(), otherwise, s.span))
+            return
+
+    def if_with_rest(self, s: A.If, rest: list) -> None:
+        """``if (c) {... return} rest`` -> ``if (c) {... return} else {rest}`` (either arm)."""
+        cond = self.scalar(self.rvalue(s.cond))
+
+        def arm(body: A.Stmt | None) -> None:
+            if body is not None:
+                self.stmt(body)
+            if body is None or not _always_returns(body):
+                self.stmt_list(rest)
+        then = self.nested(lambda: arm(s.then))
+        otherwise = self.nested(lambda: arm(s.otherwise))
+        self.span = s.span
+        self.block.items.append(ir.If(cond, then, otherwise, s.span))
 
     def local_decl(self, decl: A.VarDecl) -> None:
         for d in decl.declarators:
@@ -117,9 +162,7 @@ class StatementLowering(Builder):
         self.block.items.extend(otherwise.items)
 
     def case_body(self, case: "_Case") -> None:
-        for stmt in case.stmts:
-            if not isinstance(stmt, A.Break):
-                self.stmt(stmt)
+        self.stmt_list([stmt for stmt in case.stmts if not isinstance(stmt, A.Break)])
 
     def switch_fallthrough(self, selector: Src, cases: list["_Case"], s: A.Switch) -> None:
         for stmt in _nodes(s):
@@ -153,13 +196,11 @@ class StatementLowering(Builder):
             return
         if value is not None:
             self.store_tree(frame.ret, value, None)
+        frame.returns += 1
+        self.block.items.append(Inst("store", (const_src([1.0]),), None, attrs={"local": frame.flag},
+                                     span=s.span))  # unread (and removed) unless a guard needs it
         if self.loop_depth > frame.base_depth:
-            if frame.flag is None:
-                frame.flag = self.new_local(f"{frame.name}.returned", 1)
-                self.prologue_store(frame.flag, 0.0)
-            self.block.items.append(Inst("store", (const_src([1.0]),), None, attrs={"local": frame.flag},
-                                         span=s.span))
-        self.block.items.append(ir.Break(s.span))
+            self.block.items.append(ir.Break(s.span))
 
 
 @dataclass
@@ -170,6 +211,26 @@ class _Case:
     values: list[float]
     is_default: bool
     stmts: list[A.Stmt]
+
+
+def _returns_inside(stmt: A.Stmt) -> bool:
+    return any(isinstance(n, A.Return) for n in _nodes(stmt))
+
+
+def _always_returns(stmt: A.Stmt | None) -> bool:
+    """Every path through ``stmt`` ends in a ``return`` (loops and switches are not looked into)."""
+    if isinstance(stmt, A.Return):
+        return True
+    if isinstance(stmt, A.Block):
+        for inner in stmt.stmts:
+            if _always_returns(inner):
+                return True
+            if isinstance(inner, (A.Break, A.Continue)):
+                return False
+        return False
+    if isinstance(stmt, A.If):
+        return _always_returns(stmt.then) and _always_returns(stmt.otherwise)
+    return False
 
 
 def _switch_cases(s: A.Switch, value: ConstantScalar) -> list[_Case]:
