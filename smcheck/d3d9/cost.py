@@ -723,7 +723,10 @@ class _OrderWalker:
                 self.loop(item)
 
     def loop(self, node: ir.Loop) -> None:
-        for _ in range(LOOP_ORDER_PASSES):
+        # one walk per trip, as the unrolled copies or the rep would run: a 6-step binary search
+        # adds 6 orders, not the fixpoint bound
+        bound = node.trip_count if node.trip_count is not None else node.max_trips
+        for _ in range(min(bound or LOOP_ORDER_PASSES, LOOP_ORDER_PASSES)):
             before = dict(self.local_dep)
             self.block(node.body)
             self.block(node.continuing)
