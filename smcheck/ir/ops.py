@@ -105,6 +105,7 @@ class OpDef:
     feature: str | None = None  # the profile capability it needs (FEATURES)
     lod_in_w: bool = False  # its scalar bias / LOD source travels in the coordinate's .w
     dst_not_src: tuple[int, ...] = ()  # sources whose register the result must not share (D3D9 rule)
+    attrs: tuple[str, ...] = ()  # the Inst attributes it needs (the IR text parser checks them)
     derivative: bool = False  # differences values across the pixel quad (dsx, dsy)
     implicit_lod: bool = False  # a fetch whose LOD comes from the quad's coordinate differences
     doc: str = ""
@@ -213,7 +214,7 @@ _ALU = dict(result="same", encoding="componentwise")
 _ALU_PACKABLE = dict(_ALU, packable=True)
 _SCALAR = dict(result="same", encoding="scalar")
 _COMPARE = dict(result="same", encoding="compare", nonnegative_result=True)
-_T = dict(result="texel", encoding="texture", can_saturate=False)
+_T = dict(result="texel", encoding="texture", can_saturate=False, attrs=("sampler", "dim"))
 _FREE = dict(can_saturate=False)
 
 _OP_LIST = [
@@ -277,15 +278,20 @@ _OP_LIST = [
     OpDef("texkill", 1, None, "tex", result="none", encoding="kill", result_register="none", pure=False,
           can_saturate=False, doc="kills the lane where any component of the source is < 0"),
     # --- plumbing: free, no instruction of their own
-    OpDef("input", 0, None, "none", result="given", encoding="register", result_register="input", **_FREE,
+    OpDef("input", 0, None, "none", result="given", encoding="register", result_register="input", attrs=("name",),
+          **_FREE,
           doc="attrs name: a varying (Program.inputs)"),
-    OpDef("uniform", -1, None, "none", result="given", encoding="register", result_register="constant", **_FREE,
+    OpDef("uniform", -1, None, "none", result="given", encoding="register", result_register="constant",
+          attrs=("name",), **_FREE,
           doc="attrs name, register (offset within the uniform); optional Src: dynamic register index"),
-    OpDef("load", -1, None, "none", result="given", encoding="register", result_register="local", **_FREE,
+    OpDef("load", -1, None, "none", result="given", encoding="register", result_register="local", attrs=("local",),
+          **_FREE,
           doc="attrs local; optional Src: array index"),
-    OpDef("store", -1, None, "none", result="none", encoding="store", result_register="none", pure=False, **_FREE,
+    OpDef("store", -1, None, "none", result="none", encoding="store", result_register="none", pure=False,
+          attrs=("local",), **_FREE,
           doc="attrs local, mask (components written, None = all); Srcs: value[, array index]"),
-    OpDef("output", 1, None, "none", result="none", encoding="output", result_register="none", pure=False, **_FREE,
+    OpDef("output", 1, None, "none", result="none", encoding="output", result_register="none", pure=False,
+          attrs=("target",), **_FREE,
           doc="attrs target: 'color0'..'color3' | 'depth'"),
     OpDef("vec", -1, _concat, "none", result="concat", encoding="vec", keeps_nonnegative=True, **_FREE,
           doc="the components of its sources, concatenated"),
@@ -299,22 +305,31 @@ def _problems(op: OpDef) -> list[str]:
         (op.budget in BUDGETS, f"budget {op.budget!r} is not one of {BUDGETS}"),
         (op.result in RESULT_RULES, f"result {op.result!r} is not one of {RESULT_RULES}"),
         (op.encoding in ENCODINGS, f"encoding {op.encoding!r} is not one of {ENCODINGS}"),
-        (op.result_register in RESULT_REGISTERS, f"result_register {op.result_register!r} is not one of {RESULT_REGISTERS}"),
+        (op.result_register in RESULT_REGISTERS,
+         f"result_register {op.result_register!r} is not one of {RESULT_REGISTERS}"),
         (op.feature in (None, *FEATURES), f"feature {op.feature!r} is not one of {FEATURES}"),
         ((op.evaluate is None) == (op.encoding in _NO_EVALUATE or op.derivative),
          "evaluate must be given exactly when the interpreter can compute it from its sources"),
-        (op.evaluate is None or _evaluate_takes(op.evaluate, op.arity), f"evaluate must take xp and {op.arity} sources"),
-        (op.src_widths is None or op.arity < 0 or len(op.src_widths) == op.arity, "src_widths must give one width per source"),
-        ((op.budget == "none") == (op.encoding in _PLUMBING), "plumbing (encoding vec/register/store/output) is exactly budget 'none'"),
-        ((op.budget == "tex") == (op.encoding in ("texture", "kill")), "budget 'tex' is exactly the texture and kill encodings"),
+        (op.evaluate is None or _evaluate_takes(op.evaluate, op.arity),
+         f"evaluate must take xp and {op.arity} sources"),
+        (op.src_widths is None or op.arity < 0 or len(op.src_widths) == op.arity,
+         "src_widths must give one width per source"),
+        ((op.budget == "none") == (op.encoding in _PLUMBING),
+         "plumbing (encoding vec/register/store/output) is exactly budget 'none'"),
+        ((op.budget == "tex") == (op.encoding in ("texture", "kill")),
+         "budget 'tex' is exactly the texture and kill encodings"),
         ((op.result == "none") == (op.result_register == "none"), "an op without a result has result_register 'none'"),
         (op.result != "none" or not op.pure, "an op without a result must be impure (else DCE deletes it)"),
         ((op.encoding == "register") == (op.result_register in ("input", "constant", "local")),
          "the register encoding is exactly the results that already sit in a register"),
         ((op.compare is not None) == (op.encoding == "compare"), "a compare helper (and only one) names its D3D suffix"),
-        (not op.transcendental or (op.evaluate is not None and op.budget == "alu"), "a transcendental is an ALU op with an evaluate"),
-        (not op.packable or (op.encoding == "componentwise" and op.foldable), "only pure componentwise ops with an evaluate pack"),
-        (not op.per_component or op.src_widths == (1,) or op.result == "same", "a scalar op computes the 'same' width"),
+        (not op.transcendental or (op.evaluate is not None and op.budget == "alu"),
+         "a transcendental is an ALU op with an evaluate"),
+        (not op.packable or (op.encoding == "componentwise" and op.foldable),
+         "only pure componentwise ops with an evaluate pack"),
+        (not op.per_component or op.src_widths == (1,) or op.result == "same",
+         "a scalar op computes the 'same' width"),
+        (op.encoding != "texture" or op.attrs == ("sampler", "dim"), "a texture fetch needs its sampler and dim"),
         (not op.lod_in_w and not op.implicit_lod or op.encoding == "texture", "LOD facts belong to texture fetches"),
         (op.encoding != "texture" or op.src_widths is not None, "a texture fetch gives its source widths"),
         (not op.derivative or op.encoding == "componentwise", "a derivative is componentwise"),

@@ -41,7 +41,7 @@ from typing import Any
 from smcheck.diagnostics import SmcheckError, Span
 from smcheck.ir.nodes import (Block, Break, Const, Continue, If, InputInfo, Inst, Item, Local, Loop, Program, Return,
                               SamplerInfo, Src, UniformInfo, Value, instructions)
-from smcheck.ir.ops import OPS, TEXTURE_OPS
+from smcheck.ir.ops import OPS
 
 _XYZW = "xyzw"
 _NUMBER = re.compile(r"-?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?|-?inf|nan")  # folding can make inf and nan
@@ -55,7 +55,6 @@ _LOOP = re.compile(r"loop((?: (?:trips|max)=\d+)*) \{")
 _BUILTIN_INPUTS = {"gl_FragCoord": "frag_coord", "gl_FrontFacing": "front_facing", "gl_PointCoord": "point_coord"}
 _FLOW_ENDS: dict[str, type[Break | Continue | Return]] = {
     "break": Break, "continue": Continue, "return": Return}
-_NEEDS = {"input": ("name",), "uniform": ("name",), "load": ("local",), "store": ("local",), "output": ("target",)}
 
 
 def parse_program(text: str, file: str = "<ir>", profile: str | None = None) -> Program:
@@ -190,7 +189,7 @@ class _Reader:
         if definition:  # after the sources: a line cannot read its own result
             result = self.define(int(definition.group(1)), int(definition.group(2)), column)
         inst = Inst(op, tuple(args), result, sat=sat, partial=partial, attrs=attrs, span=self.span(column, text))
-        for needed in _NEEDS.get(op, ("sampler", "dim") if op in TEXTURE_OPS else ()):
+        for needed in OPS[op].attrs:
             if needed not in attrs:
                 raise self.fail(column, f"'{op}' needs the attribute {needed}=")
         return inst
@@ -289,7 +288,7 @@ def _rebuild_tables(program: Program, locals_: Iterable[Local]) -> None:
     widths: dict[Local, int] = {}
     lengths: dict[Local, int] = {}
     for inst in instructions(program.body):
-        name = str(inst.attrs.get("name"))  # input and uniform have one (_NEEDS)
+        name = str(inst.attrs.get("name"))  # input and uniform have one (OpDef.attrs)
         if inst.op == "input" and inst.result is not None:
             program.inputs.setdefault(name, InputInfo(name, inst.result.width, _BUILTIN_INPUTS.get(name)))
         elif inst.op == "uniform" and inst.result is not None:

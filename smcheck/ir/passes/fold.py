@@ -93,10 +93,11 @@ class _Folder:
             return True
         # An identity on a literal rewrites the instruction in the generic program too, so it
         # must here, whatever the other sources are; one on a value the scene fixed only where
-        # a source is still unknown (that is what deletes the features a scene switches off).
+        # a source varies per pixel (that is what deletes the features a scene switches off).
         constant = all(isinstance(a.ref, Const) for a in args)
-        # a product left for madfuse is a constant in waiting: no identity on a scene value with it
-        self.scene_identities = not all(isinstance(a.ref, Const) or a.ref in self.deferred for a in args)
+        # only a source that varies per pixel stays unknown; one computed from uniforms and literals
+        # (a product left for madfuse, an instruction not folded yet) becomes a literal too
+        self.scene_identities = any(isinstance(a.ref, Value) and not self.uniform_only(a) for a in args)
         simpler = _simplify(inst, self)
         if simpler is None:
             if any(isinstance(a.ref, Const) and a.ref.scene or a.ref in self.deferred for a in args):
@@ -249,10 +250,11 @@ def _simplify(inst: Inst, folder: _Folder) -> Src | Inst | None:
             return _rewrite(inst, "mul", (a[0], a[1]), a[2])
     if op in ("min", "max") and _same_value(a[0], a[1]):
         return a[0]
-    if op == "max" and folder.scene_identities:  # max(x, c <= 0) of an x known >= 0
+    if op == "max":  # max(x, c <= 0) of an x known >= 0
         for x, c in ((a[0], a[1]), (a[1], a[0])):
             vals = const_values(c)
-            if vals is not None and all(v <= 0 for v in vals) and nonnegative(x, defs):
+            if (vals is not None and all(v <= 0 for v in vals) and (folder.scene_identities or not c.ref.scene)
+                    and nonnegative(x, defs)):
                 return _via(x, c)
     if op == "cmp":
         return _simplify_cmp(inst, defs)
