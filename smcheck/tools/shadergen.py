@@ -20,7 +20,7 @@ names in ``CONSTRUCTS`` and ``builtin:<name>``); the tests check that every cons
 
 CLI::
 
-    python -m smcheck.tools.shadergen --seed 0 --count 100 --out /tmp/gen            # mixed versions
+    python -m smcheck.tools.shadergen --seed 0 --count 100 --out gen/               # mixed versions
     python -m smcheck.tools.shadergen --seed 7 --count 1 --version 330 --out -       # print one
 
 Standard library only: this module imports nothing from smcheck.
