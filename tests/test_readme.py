@@ -23,3 +23,11 @@ def test_ci_runs_exactly_the_readme_test_command():
     test_command = _readme_commands()[1]
     ci_lines = [line.strip() for line in (ROOT / ".ci" / "run").read_text().splitlines()]
     assert test_command in ci_lines
+
+
+def test_readme_names_the_system_packages_ci_installs():
+    text = (ROOT / "README.md").read_text()
+    apt = next(line for line in text.splitlines() if "apt-get install" in line)
+    ci = (ROOT / ".ci" / "run").read_text()
+    wanted = re.search(r"for pkg in ([^;]+);", ci).group(1).split()
+    assert text.index(apt) < text.index("```sh") and all(pkg in apt for pkg in wanted)
