@@ -160,7 +160,7 @@ def ascii_fallback_for_unencodable_text() -> None:
     (✓ → ok, × → x, box lines → - | +) instead of raising UnicodeEncodeError.
 
         >>> import codecs; _ = ascii_fallback_for_unencodable_text()
-        >>> "✓ fits 12×12".encode("cp1252", errors="smcheck-ascii")
+        >>> "✓ fits 12×12".encode("ascii", errors="smcheck-ascii")
         b'ok fits 12x12'
     """
     import codecs
