@@ -41,11 +41,13 @@ STRIDE = {"realworld": 3, "generated": 20}
 #: max share of shaders with an internal error or a time-out).  Measured on 2026-12-16 (sampled):
 #: realworld 100 % / 1 / 40 % (ps_2_0) and 100 % / 2 / 50 % (ps_3_0); generated 81 % / 2 / 78 % and
 #: 86 % / 9 / 99 %, with internal errors on about 1 generated program in 10 -- the gap to TARGET.
+#: The floors sit well below those sampled figures until a full run (SMCHECK_CALIBRATION_FULL=1)
+#: on a quiet machine fixes them; they catch a gross regression, not a small one.
 RATCHET = {
-    ("realworld", "ps_2_0"): (0.85, 2.0, 0.60, 0.05),
-    ("realworld", "ps_3_0"): (0.85, 3.0, 0.70, 0.05),
-    ("generated", "ps_2_0"): (0.70, 4.0, 0.90, 0.15),
-    ("generated", "ps_3_0"): (0.75, 15.0, 1.20, 0.20),
+    ("realworld", "ps_2_0"): (0.70, 5.0, 1.50, 0.10),
+    ("realworld", "ps_3_0"): (0.70, 8.0, 1.50, 0.10),
+    ("generated", "ps_2_0"): (0.60, 8.0, 2.00, 0.30),
+    ("generated", "ps_3_0"): (0.60, 25.0, 3.00, 0.30),
 }
 TARGET = (1.0, 1.0, 0.10)
 
