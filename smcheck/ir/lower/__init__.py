@@ -7,16 +7,17 @@ Decisions (docs/ir.md has the full list):
   turns this into SSA code later.  Varyings and uniforms are read once, at the top of the program.
 * Outputs (``gl_FragColor``, ``gl_FragData[n]``, ``gl_FragDepth``, ``out`` variables) are locals
   too; the ``output`` instructions come once, at the end, for the outputs the shader writes.
-* User functions are inlined at each call (D3D9 pixel shaders have no practical calls).  A
-  ``return`` that is not the function's last statement turns the body into a loop run once, left
-  by ``break``; so is ``main`` with an early return.
+* User functions are inlined at each call (D3D9 pixel shaders have no practical calls).  After an
+  ``if`` that returns, the rest of the block goes into the arm that does not (one select chain,
+  as fxc compiles guard clauses); a ``return`` in a loop sets a "returned" flag and breaks, and
+  code after a statement that may have returned is guarded by the flag.  ``main`` too.
 * GLSL built-ins expand to D3D9 instructions the way fxc expands them (docs/references.md section 4):
   ``normalize(vec3)`` is ``nrm``, ``a/b`` is ``rcp`` + ``mul``, ``sqrt`` is ``rsq`` + ``rcp``,
   ``sin``/``cos`` are the ``mad``/``frc``/``mad`` range reduction + ``sincos``, and so on.
 * ints and bools are floats: bools 0.0 / 1.0, int division truncates.
 * ``for (int i = C0; i < C1; i += C2)`` without writes to ``i`` in its body gets ``trip_count``
   (``max_trips`` only when the body can ``break``, or the condition is ``i < C1 && ...``);
-  ``while`` / ``do`` loops get neither.
+  ``while`` / ``do`` loops get neither (the ``loopcount`` pass counts them when it can).
 * ``c ? a : b`` is a select, unless an arm contains a loop (a call to a march): then an If.
 * A float ``const`` is its initialiser, lowered like any other expression (once, at the top), so
   the passes fold it with the run-time meaning at the program's precision; only int and bool

@@ -3,8 +3,10 @@
 ``if`` becomes an :class:`~smcheck.ir.nodes.If`; ``discard`` is ``texkill -1.0``.  A ``switch``
 whose every case ends in ``break`` becomes an if-chain on the selector, as fxc compiles it;
 otherwise (fallthrough, a conditional ``break``) its body is a loop run once, left by ``break``,
-with a flag saying the case before fell through.  A ``return`` inside a function that is inlined
-as a loop-once stores the result and breaks (``inlining``).  Loops are in ``loops``.
+with a flag saying the case before fell through.  A ``return`` stores the result and sets the
+function's "returned" flag (and breaks inside a loop); :meth:`StatementLowering.stmt_list` puts
+what follows an ``if`` that returns into the arm that does not (``inlining``).  Loops are in
+``loops``.
 """
 
 from __future__ import annotations
