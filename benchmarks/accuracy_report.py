@@ -24,9 +24,14 @@ then prints
   python benchmarks/accuracy_report.py --set own --worst 5
   python benchmarks/accuracy_report.py --set generated --json /tmp/rows.json
 
+``--json OUT`` saves one row per shader and profile (smcheck's counts and errors next to the golden
+numbers); ``--from-json OUT`` renders the report from such a file again without running smcheck.
+
 Sets: ``own`` is refcompile.json, any other NAME is NAME.json in tests/golden/refcompile/. A key
 that is a path relative to the repository root is that file; a key "SEED:VERSION" (the generated
 set) is regenerated with smcheck.tools.shadergen. Nothing is written unless --json is given.
+A shader whose smcheck run breaks or exceeds --timeout is listed as a front-end rejection with code
+E-crash and the reason.
 """
 
 from __future__ import annotations
@@ -107,9 +112,9 @@ def run_smcheck(smcheck: str, paths: list[Path], profile: str, timeout: int) -> 
     """One `smcheck budget --format json` call; a batch that breaks is retried one file at a time."""
     argv = [smcheck, "budget", *map(str, paths), "--profile", profile, "--format", "json"]
     try:
-        run = subprocess.run(argv, capture_output=True, text=True, cwd=ROOT, timeout=timeout * len(paths), check=False)
-    except subprocess.TimeoutExpired:
-        run, message = None, f"smcheck timed out after {timeout * len(paths)} s"
+        run = subprocess.run(argv, capture_output=True, text=True, cwd=ROOT, timeout=timeout, check=False)
+    except subprocess.TimeoutExpired:   # a batch gets the same time; its files are then retried one by one
+        run, message = None, f"smcheck timed out after {timeout} s"
     if run is not None:
         try:
             results = json.loads(run.stdout)["results"]
@@ -210,12 +215,17 @@ def report(shaders: list[Shader], set_name: str, worst: int) -> tuple[str, list[
     lines.append(f"## Front end: {len(rejected)} of {len(shaders)} shaders rejected (not counted)")
     lines.append("")
     if groups:
-        lines.append("| shaders | code | first error (names, numbers blanked) | example | its message |")
+        lines.append("| shaders | code | first error (names, numbers blanked) | the blanked parts (shaders) | example |")
         lines.append("|---:|---|---|---|---|")
         for (code, msg), members in sorted(groups.items(), key=lambda kv: (-len(kv[1]), kv[0])):
             example, d = members[0]
-            where = f"{example.key}:{d.get('line', '?')}"
-            lines.append(f"| {len(members)} | {code} | {cell(msg)} | {where} | {cell(d.get('message', ''))} |")
+            where = f"{example.name}:{d.get('line', '?')}"
+            variants: dict[str, int] = {}
+            for _, m in members:
+                parts = ", ".join(re.findall(r"'([^']*)'", m.get("message", ""))) or "-"
+                variants[parts] = variants.get(parts, 0) + 1
+            shown = "; ".join(f"{v} ({n})" for v, n in sorted(variants.items(), key=lambda kv: (-kv[1], kv[0])))
+            lines.append(f"| {len(members)} | {code} | {cell(msg)} | {cell(shown)} | {where} |")
         lines.append("")
 
     # 2. verdicts
@@ -271,9 +281,10 @@ def report(shaders: list[Shader], set_name: str, worst: int) -> tuple[str, list[
             ref, res = s.ref.get(profile, {}), s.result.get(profile, {})
             counts = res.get("counts")
             ref_total = ref.get(REF_TOTAL[profile])
-            row = {"key": s.key, "profile": profile, "smcheck_fits": res.get("fits"),
-                   "smcheck_total": counts.get("total") if counts else None, "ms_compiled": ref.get("compiled"),
-                   "ms_total": ref_total, "ms_error_codes": ref.get("error_codes") or [],
+            row = {"key": s.key, "name": s.name, "profile": profile, "smcheck_fits": res.get("fits"),
+                   "smcheck_total": counts.get("total") if counts else None, "smcheck_counts": counts,
+                   "smcheck_errors": [{k: d.get(k) for k in ("code", "line", "column", "message")} for d in errors(res)],
+                   "ms_compiled": ref.get("compiled"), "ms_total": ref_total, "ms_error_codes": ref.get("error_codes") or [],
                    "frontend_error": (frontend_error(res) or {}).get("message")}
             rows.append(row)
             uncounted = frontend_error(res) or any(not (d.get("code") or "").startswith("E-budget") for d in errors(res))
@@ -315,15 +326,26 @@ def main() -> int:
     parser.add_argument("--worst", type=int, default=10, help="rows in the worst-differences tables (default 10)")
     parser.add_argument("--files", nargs="+", metavar="KEY", help="only these golden keys (or paths)")
     parser.add_argument("--json", type=Path, metavar="OUT", help="also write one row per shader and profile")
+    parser.add_argument("--from-json", type=Path, metavar="ROWS",
+                        help="run no smcheck: report from the rows an earlier --json wrote (with the set's current goldens)")
     args = parser.parse_args()
     if not golden_path(args.set_name).exists():
         sys.exit(f"{golden_path(args.set_name)}: no such golden set (have: {', '.join(available_sets())})")
     with tempfile.TemporaryDirectory() as scratch:
         shaders = load_shaders(args.set_name, Path(scratch), args.files)
         missing = [s.key for s in shaders if not s.path.exists()]
-        if missing:
+        if missing and not args.from_json:
             sys.exit("golden entries without a shader file: " + ", ".join(missing[:5]) + (" ..." if len(missing) > 5 else ""))
-        run_all(args.smcheck, shaders, max(1, args.jobs), max(1, args.batch), args.timeout)
+        if args.from_json:
+            saved = {(r["key"], r["profile"]): r for r in json.loads(args.from_json.read_text())}
+            shaders = [s for s in shaders if all((s.key, p) in saved for p in PROFILES)]
+            for s in shaders:
+                for p in PROFILES:
+                    r = saved[(s.key, p)]
+                    s.result[p] = {"fits": r["smcheck_fits"], "counts": r["smcheck_counts"],
+                                   "diagnostics": [dict(d, severity="error") for d in r["smcheck_errors"]]}
+        else:
+            run_all(args.smcheck, shaders, max(1, args.jobs), max(1, args.batch), args.timeout)
         text, rows = report(shaders, args.set_name, args.worst)
     print(text)
     if args.json:
