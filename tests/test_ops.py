@@ -162,8 +162,9 @@ def test_foldxp_float32_arithmetic_is_numpys(op, data):
     actual = foldxp.tolist(OPS[op].evaluate(foldxp, *[foldxp.array([[v] for v in c], foldxp.FLOAT32) for c in cols]))
     want = np.asarray(expected, np.float32).ravel()
     got = np.array([row[0] for row in actual], np.float32)
-    assert np.array_equal(want.view(np.uint32), got.view(np.uint32)) or np.array_equal(want, got, equal_nan=True) \
-        and np.array_equal(np.signbit(want), np.signbit(got)), (cols, want, got)
+    numbers = ~np.isnan(want)  # a NaN is a NaN, whatever its sign and payload
+    assert np.array_equal(want, got, equal_nan=True) and np.array_equal(np.signbit(want)[numbers],
+                                                                         np.signbit(got)[numbers]), (cols, want, got)
 
 
 @given(bits=st.integers(0, 2**32 - 1))

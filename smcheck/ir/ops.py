@@ -106,6 +106,7 @@ class OpDef:
     lod_in_w: bool = False  # its scalar bias / LOD source travels in the coordinate's .w
     dst_not_src: tuple[int, ...] = ()  # sources whose register the result must not share (D3D9 rule)
     attrs: tuple[str, ...] = ()  # the Inst attributes it needs (the IR text parser checks them)
+    flow_weight: int = 1  # fxc's size of it when deciding to flatten an If or unroll a loop (flowrules)
     derivative: bool = False  # differences values across the pixel quad (dsx, dsy)
     implicit_lod: bool = False  # a fetch whose LOD comes from the quad's coordinate differences
     doc: str = ""
@@ -233,16 +234,17 @@ _OP_LIST = [
           keeps_nonnegative=True),
     OpDef("rcp", 1, _rcp, "alu", **_SCALAR, keeps_nonnegative=True, doc="1/x; rcp(0) = +inf"),
     OpDef("rsq", 1, _rsq, "alu", **_SCALAR, nonnegative_result=True, doc="1/sqrt(|x|); rsq(0) = +inf"),
-    OpDef("exp", 1, lambda xp, a: xp.exp2(a), "alu", **_SCALAR, transcendental=True,
+    OpDef("exp", 1, lambda xp, a: xp.exp2(a), "alu", **_SCALAR, transcendental=True, flow_weight=4,
           nonnegative_result=True, doc="2^x"),
-    OpDef("log", 1, lambda xp, a: xp.log2(xp.abs(a)), "alu", **_SCALAR, transcendental=True,
+    OpDef("log", 1, lambda xp, a: xp.log2(xp.abs(a)), "alu", **_SCALAR, transcendental=True, flow_weight=4,
           doc="log2|x|; log(0) = -inf"),
-    OpDef("pow", 2, lambda xp, a, b: xp.power(xp.abs(a), b), "alu", **_SCALAR, transcendental=True,
+    OpDef("pow", 2, lambda xp, a, b: xp.power(xp.abs(a), b), "alu", **_SCALAR, transcendental=True, flow_weight=9,
           nonnegative_result=True, dst_not_src=(1,), doc="|a|^b"),
     OpDef("nrm", 1, _nrm, "alu", result="vec3", encoding="fixed3", src_widths=(3,), dst_not_src=(0,),
           doc="3-component normalize"),
     OpDef("sincos", 1, _sincos, "alu", result="sincos", encoding="sincos", can_saturate=False, src_widths=(1,),
-          transcendental=True, dst_not_src=(0,), doc="(cos x, sin x); x must already be range-reduced to [-pi, pi]"),
+          transcendental=True, flow_weight=4, dst_not_src=(0,),
+          doc="(cos x, sin x); x must already be range-reduced to [-pi, pi]"),
     OpDef("frc", 1, _frc, "alu", **_ALU_PACKABLE, can_saturate=False, nonnegative_result=True, doc="x - floor(x)"),
     OpDef("min", 2, lambda xp, a, b: xp.minimum(a, b), "alu", **_ALU_PACKABLE, commutative=True,
           keeps_nonnegative=True),

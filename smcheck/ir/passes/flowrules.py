@@ -17,7 +17,7 @@ shaders and the listings.
   texldp or texldl likewise, even with one instruction in the branch);
 * otherwise (arithmetic only) it is flattened when both arms together weigh at most
   ``FLATTEN_WEIGHT`` (48): 48 ``mad``s are flattened, 49 are a branch.  An instruction weighs 1,
-  ``exp`` / ``log`` 4, ``sincos`` 4 and ``pow`` 9 per component (measured at the threshold: 44 mads
+  ``exp`` / ``log`` 4, ``sincos`` 4 and ``pow`` 9 per component (``OpDef.flow_weight``; measured at the threshold: 44 mads
   and an ``exp2`` flatten, 45 do not); a ``mul`` that ``madfuse`` will merge into its ``add``s
   weighs nothing, because fxc weighs the ``mad``.
 
@@ -27,7 +27,8 @@ shaders and the listings.
 * a loop that computes a gradient and can leave early (``break`` / ``return`` / ``continue``) is
   unrolled, whatever its count (X3553 "can't use gradient instructions in loops with break,
   forcing loop to unroll"); without a known count that is Microsoft's X3511 refusal;
-* otherwise a loop that holds a texture fetch, or ``exp`` / ``log`` / ``pow`` / ``sincos``, stays a
+* otherwise a loop that holds a texture fetch, or ``exp`` / ``log`` / ``pow`` / ``sincos`` (the
+  transcendentals, ``OpDef.transcendental``), stays a
   loop (``rep``), even for 2 trips;
 * otherwise (arithmetic only) a loop that cannot leave early is unrolled (measured up to 1000
   trips), and one that can is unrolled when it runs at most ``BREAK_UNROLL_TRIPS`` (15) times and
@@ -43,10 +44,6 @@ from smcheck.ir.ops import OPS
 
 FLATTEN_WEIGHT = 48  # the heaviest arithmetic If fxc flattens, and the heaviest break-loop body it unrolls
 BREAK_UNROLL_TRIPS = 15  # the longest arithmetic loop with a break that fxc unrolls
-#: fxc's weight of an instruction that is not 1 (per component for the scalar ops)
-WEIGHTS = {"exp": 4, "log": 4, "sincos": 4, "pow": 9}
-#: ops whose presence keeps a loop a loop (measured: rcp, rsq, nrm, frc, lrp, cmp do not)
-LOOP_KEEPING_OPS = frozenset({"exp", "log", "pow", "sincos"})
 
 
 def flattens(node: If, producers: dict[Value, Inst]) -> bool:
@@ -73,7 +70,8 @@ def unrolls(loop: Loop) -> bool:
     if must_unroll(loop):
         return True
     insts = [i for b in (loop.body, loop.continuing) for i in ir.instructions(b)]
-    if any(OPS[i.op].budget == "tex" and i.op != "texkill" or i.op in LOOP_KEEPING_OPS for i in insts):
+    # a fetch or a transcendental keeps a loop a loop (measured: rcp, rsq, nrm, frc, lrp, cmp do not)
+    if any(OPS[i.op].budget == "tex" and i.op != "texkill" or OPS[i.op].transcendental for i in insts):
         return False
     if not leaves_early(loop):
         return True
@@ -110,7 +108,7 @@ def weight(blocks) -> int:
         op = OPS[inst.op]
         if op.budget == "none" or inst.op == "mul" and _fused(inst, readers):
             continue
-        per = WEIGHTS.get(inst.op, 1)
+        per = op.flow_weight
         total += per * (_components(inst) if op.per_component else 1)
     return total
 
