@@ -5,7 +5,7 @@ Every pass is ``run(program, ctx) -> bool`` (True if it changed anything) and is
 that broke it.  The pipelines (docs/ir.md explains the order):
 
 * without flow control (ps_2_0 / ps_2_a / ps_2_b): specialise, cleanup*, loopcount, cleanup*, unroll, cleanup*,
-  ifconvert, cleanup*, dotrows, selects, powsplit, madfuse, modifiers, cleanup*, schedule.  No If
+  ifconvert, cleanup*, dotrows, selects, powsplit, peephole, madfuse, modifiers, cleanup*, schedule.  No If
   or Loop survives.
 * with flow control (ps_3_0): the same without schedule, but unroll only takes the loops fxc
   unrolls and the short loops that index a local array (no relative addressing of temps), and
@@ -28,7 +28,7 @@ from typing import Callable
 from smcheck.d3d9.profiles import Profile, get_profile, names
 from smcheck.ir import nodes as ir
 from smcheck.ir.passes import (copyprop, cse, dce, dotrows, fold, ifconvert, loopcount, madfuse, mem2reg, modifiers,
-               powsplit, schedule, selects, specialise, unroll, vectorise)
+               peephole, powsplit, schedule, selects, specialise, unroll, vectorise)
 from smcheck.ir.passes.util import PassContext
 
 Pass = Callable[[ir.Program, PassContext], bool]
@@ -54,7 +54,7 @@ def pipeline_for(profile: str | Profile) -> list:
     fixed point."""
     facts = _profile(profile)
     stages: list = [specialise, CLEANUP, loopcount, CLEANUP, unroll, CLEANUP]  # with flow control: fxc's choice
-    stages += [ifconvert, CLEANUP, dotrows, selects, powsplit, madfuse, modifiers, CLEANUP]
+    stages += [ifconvert, CLEANUP, dotrows, selects, powsplit, peephole, madfuse, modifiers, CLEANUP]
     if facts.rules.vectorise:
         stages += [vectorise, CLEANUP]
     if not facts.flow_control:

@@ -35,6 +35,7 @@ from smcheck.ir import foldxp
 from smcheck.ir import nodes as ir
 from smcheck.ir.nodes import Block, Const, If, Inst, Loop, Src, Value
 from smcheck.ir.ops import OPS, OpDef
+from smcheck.ir.passes import powsplit
 from smcheck.ir.passes.ranges import nonnegative
 from smcheck.ir.ops import COMPARE_OPS
 from smcheck.ir.passes.util import (PassContext, blocks, compose, const_src, const_values, definitions, is_const,
@@ -401,6 +402,8 @@ def _generic_form(inst: Inst, args: tuple[Src, ...], constant: bool, folder: _Fo
         return _fused_add(inst, args, folder)
     if not constant:
         return None
+    if powsplit.has_short_form(inst):
+        return _DEFER  # powsplit writes it as the generic program has it; cleanup folds that
     if inst.op == "mul" and _madfuse_takes(inst, folder):
         folder.deferred[inst.result] = inst
         return _DEFER
