@@ -59,6 +59,7 @@ class _Folder:
     def __init__(self, program: ir.Program, ctx: PassContext):
         self.defs = definitions(program)
         self.body = program.body
+        self.uniforms = program.uniforms
         self._readers: tuple | None = None  # made on first use: only values the scene fixed need them
         self.precision = ctx.precision or "fp64"
         self.arithmetic = foldxp.arithmetic(self.precision)
@@ -89,9 +90,13 @@ class _Folder:
         if args != inst.args:
             inst.args = args
         if inst.op == "uniform" and len(args) == 1 and isinstance(args[0].ref, Const):
-            inst.attrs["register"] = inst.attrs.get("register", 0) + int(const_values(args[0])[0])
-            inst.args = ()
-            return True
+            register = inst.attrs.get("register", 0) + int(const_values(args[0])[0])
+            info = self.uniforms.get(inst.attrs.get("name"))
+            if info is None or 0 <= register < info.registers:  # past the end: stays a clamped read
+                inst.attrs["register"] = register
+                inst.args = ()
+                return True
+            return False
         # An identity on a literal rewrites the instruction in the generic program too, so it
         # must here, whatever the other sources are; one on a value the scene fixed only where
         # a source varies per pixel (that is what deletes the features a scene switches off).
