@@ -591,15 +591,24 @@ def _stress_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--all", action="store_true", help="also print the full per-case table, stable cases included")
 
 
-def _apply_limits(args: argparse.Namespace) -> None:
-    """Options that raise the resource limits of scene files (checked when a scene loads)."""
-    max_pixels = getattr(args, "max_pixels", None)
-    if max_pixels is not None:
-        if max_pixels < 1:
-            raise UsageError(f"--max-pixels {max_pixels}: expected a whole number >= 1")
-        from smcheck.scene import schema
+def _run_with_limits(args: argparse.Namespace) -> int:
+    """Run the verb under the resource limits its options raise (checked when a scene loads).
 
-        schema.max_pixels = max_pixels
+    The limit is restored afterwards, so one in-process call (tests, the API) never leaks its
+    ``--max-pixels`` into the next.
+    """
+    max_pixels = getattr(args, "max_pixels", None)
+    if max_pixels is None:
+        return args.func(args)
+    if max_pixels < 1:
+        raise UsageError(f"--max-pixels {max_pixels}: expected a whole number >= 1")
+    from smcheck.scene import schema
+
+    saved, schema.max_pixels = schema.max_pixels, max_pixels
+    try:
+        return args.func(args)
+    finally:
+        schema.max_pixels = saved
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -613,8 +622,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             parser.print_usage(sys.stderr)
             print("smcheck: error: no command given (smcheck --help lists them)", file=sys.stderr)
             return EXIT_USAGE
-        _apply_limits(args)
-        return args.func(args)
+        return _run_with_limits(args)
     except UsageError as exc:
         print(f"smcheck: error: {exc}", file=sys.stderr)
         return EXIT_USAGE

@@ -175,7 +175,7 @@ SCENE_CASES = [
     ("fov_y = 45.0", "fov_y = " + "9" * 400, "10:1: error: camera.fov_y: expected a number within +-3.403e+38 (float32), got 9999999999...999999 (400 digits)"),
     ("eye = [0.25, -1.9, 0.85]", "eye = [1e39, -1.9, 0.85]", "7:1: error: camera.eye: expected a number within +-3.403e+38 (float32), got 1e+39"),
     ("ambient = 0.15", "ambient = " + "1" * 60, "33:1: error: uniforms.ambient: expected a number within +-3.403e+38 (float32)"),
-    ("resolution = [16, 16]", "resolution = [8192, 8192]", "4:1: error: resolution: 8192x8192 is 67.1M pixels, which would need about 9.4 GiB; scenes are limited to 8.4M pixels (--max-pixels N raises the limit)"),
+    ("resolution = [16, 16]", "resolution = [8192, 8192]", "4:1: error: resolution: 8192x8192 is 67.1M pixels, which would need about 9,600 MiB; scenes are limited to 8.4M pixels (--max-pixels N raises the limit)"),
 ]
 
 
@@ -365,8 +365,15 @@ def test_output_names_of_the_wrong_type_are_usage_errors_before_any_work(outputs
 def test_max_pixels_lets_a_larger_scene_run(tmp_path, capsys):
     path = scene(tmp_path, "resolution = [16, 16]", "resolution = [64, 32]")
     code, _, err = smcheck(capsys, "run", path, "--max-pixels", "1000")
-    assert code == 1 and "64x32 is 0.0M pixels" in err and "limited to 0.0M pixels" in err
+    assert code == 1 and "64x32 is 2048 pixels" in err and "limited to 1000 pixels" in err
     code, _, err = smcheck(capsys, "run", path, "--max-pixels", "4096")
+    assert code == 0, err
+
+
+def test_max_pixels_of_one_call_does_not_leak_into_the_next(tmp_path, capsys):
+    path = scene(tmp_path, "resolution = [16, 16]", "resolution = [64, 32]")
+    assert smcheck(capsys, "run", path, "--max-pixels", "10")[0] == 1
+    code, _, err = smcheck(capsys, "run", path)
     assert code == 0, err
 
 

@@ -553,12 +553,17 @@ BYTES_PER_PIXEL = 150
 max_pixels = DEFAULT_MAX_PIXELS
 
 
+def _pixel_count(pixels: int) -> str:
+    """``8388608`` -> ``'8.4M pixels'``; counts under a million are written out whole."""
+    return f"{pixels / 1e6:.1f}M pixels" if pixels >= 1_000_000 else f"{pixels} pixels"
+
+
 def _check_size(reader: _Reader, scene: Scene) -> None:
     pixels = scene.width * scene.height
     if pixels > max_pixels:
-        need = pixels * BYTES_PER_PIXEL / 2**30
-        reader.error(("resolution",), f"resolution: {scene.width}x{scene.height} is {pixels / 1e6:.1f}M pixels, which "
-                     f"would need about {need:.1f} GiB; scenes are limited to {max_pixels / 1e6:.1f}M pixels "
+        need = pixels * BYTES_PER_PIXEL / 2**20
+        reader.error(("resolution",), f"resolution: {scene.width}x{scene.height} is {_pixel_count(pixels)}, which "
+                     f"would need about {need:,.0f} MiB; scenes are limited to {_pixel_count(max_pixels)} "
                      "(--max-pixels N raises the limit)", "E-scene-limit")
 
 
