@@ -889,3 +889,27 @@ def test_ifconvert_stays_linear_on_long_else_if_chains():
 
     small, large = chain(6), chain(12)
     assert large < 3 * small, (small, large)  # linear: twice the arms, about twice the code
+
+
+@pytest.mark.parametrize("body", ["i++; if (u.y > k) continue; x += x * 0.18;", "i++; x += x * u.y;"])
+def test_unrolled_do_while_runs_as_many_trips_as_the_loop(body):
+    """A do-while's test is a ``break`` in the continuing block: unrolling masks it like a body's
+    break (it was copied bare, a Break outside any loop: an internal error on generated shaders)."""
+    import numpy as np
+
+    from smcheck.backends.interp import run as interpret
+    from smcheck.frontend.load import compile_source
+    from smcheck.ir.lower import lower_program
+
+    src = f"uniform vec4 u; uniform float k;\nvoid main() {{ vec4 x = vec4(0.5); int i = 0;\n do {{ {body} }} while (i < 6);\n gl_FragColor = x; }}"
+    fe = compile_source(src, "dowhile.frag")
+    uniforms = {"u": np.array([0.0, 0.25, 0.0, 0.0]), "k": np.array(0.5)}
+    pixels = []
+    for unrolled in (True, False):
+        program = lower_program(fe.unit, "dowhile.frag")
+        if unrolled:  # ps_2_0 has no loops: the whole pipeline unrolls it
+            run_pipeline(program, context_for("ps_2_0"), check=True)
+            assert not any(isinstance(item, Loop) for item in ir.walk(program.body))
+        pixels.append(interpret(program, {}, uniforms, {}, lanes=4, precision="fp32").colors["color0"])
+    np.testing.assert_allclose(pixels[0], pixels[1], rtol=1e-5)
+    assert np.all(pixels[0] != 0.5)  # the loop body ran

@@ -98,7 +98,7 @@ def unroll(loop: Loop, program: ir.Program) -> list:
         raise SmcheckError.at(loop.span, X3511, code="X3511")
     if count > MAX_UNROLL:
         raise SmcheckError.at(loop.span, f"{X3511} ({count} iterations)", code="X3511")
-    if not contains(loop.body, (Break, Continue, Return)):
+    if not contains(loop.body, (Break, Continue, Return)) and not contains(loop.continuing, (Break,), into_loops=False):
         items: list = []
         for _ in range(count):
             items += clone_block(loop.body, {}).items + clone_block(loop.continuing, {}).items
@@ -121,7 +121,8 @@ def _unroll_masked(loop: Loop, count: int, program: ir.Program) -> list:
             items += clone_block(loop.continuing, {}).items
         elif loop.continuing.items:
             a2 = flags.load(active)
-            items += [a2, If(Src(a2.result), clone_block(loop.continuing, {}), span=loop.span)]
+            step = flags.mask(clone_block(loop.continuing, {}).items)  # a do-while's test breaks here
+            items += [a2, If(Src(a2.result), Block(step), span=loop.span)]
     return items
 
 
