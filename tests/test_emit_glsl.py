@@ -72,10 +72,11 @@ def test_float_literals_read_back_as_the_float32_value():
 
 
 def test_continue_runs_the_continuing_block():
-    """``continue`` in a for loop must still step the counter: the body runs in a do-while."""
+    """``continue`` in a for loop must still step the counter: the body runs in a do-while.  (20
+    trips: fxc, and so ps_3_0's passes, unroll an arithmetic loop with a break up to 15.)"""
     fe = compile_source(
         "uniform float k; void main() { float s = 0.0;"
-        " for (int i = 0; i < 4; i++) { if (k > 0.5) continue; if (k < -1.0) break; s += 1.0; }"
+        " for (int i = 0; i < 20; i++) { if (k > 0.5) continue; if (k < -1.0) break; s += 1.0; }"
         " gl_FragColor = vec4(s); }", "c.frag")
     text = emit_glsl(compile_program(fe, "ps_3_0"))
     body = text[text.index("do {"):text.index("} while (false);")]
@@ -336,7 +337,7 @@ void main()
     for (int i = 0; i < 8; i++) {
         if (i >= count)
             break;
-        vec4 t = texture(normalBumpMap, texCoord * float(i + 1));
+        vec4 t = textureLod(normalBumpMap, texCoord * float(i + 1), 0.0);  // a gradient would unroll it (X3553)
         if (t.a < 0.5)
             continue;
         sum += rotate * t.rgb * weights[int(mod(float(i) + texCoord.y * 4.0, 4.0))];
