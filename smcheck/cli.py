@@ -38,13 +38,12 @@ class _Parser(argparse.ArgumentParser):
 
 def shipped_shader_dir() -> Path:
     """The shipped shaders, relative to the working directory when inside it (shorter reports)."""
-    from smcheck.scene.schema import shipped_shader_dir as installed
+    from smcheck.shipped import shipped_dir
 
-    shaders = installed()
     try:
-        return shaders.relative_to(Path.cwd())
+        return shipped_dir().relative_to(Path.cwd())
     except ValueError:
-        return shaders
+        return shipped_dir()
 
 
 def parse_defines(items: Sequence[str] | None) -> dict[str, str]:
@@ -59,9 +58,11 @@ def parse_defines(items: Sequence[str] | None) -> dict[str, str]:
 
 def expand_paths(paths: Sequence[str]) -> list[Path]:
     """Files as given; folders searched recursively for shader files, in sorted order."""
+    from smcheck.shipped import resolve_name
+
     files: list[Path] = []
     for raw in paths:
-        p = Path(raw)
+        p = resolve_name(raw)  # 'smcheck:ps30/a.frag' names a shipped file
         if p.is_dir():
             found = sorted(f for f in p.rglob("*") if f.suffix in SHADER_SUFFIXES and f.is_file())
             if not found:

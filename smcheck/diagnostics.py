@@ -18,6 +18,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Iterable, Literal, Mapping
 
+from smcheck.shipped import display_path
+
 Severity = Literal["error", "warning", "note"]
 
 
@@ -32,7 +34,7 @@ class Span:
     end_column: int | None = None
 
     def __str__(self) -> str:
-        return f"{self.file}:{self.line}:{self.column}"
+        return f"{display_path(self.file)}:{self.line}:{self.column}"
 
     def merge(self, other: "Span") -> "Span":
         """The smallest span covering ``self`` and ``other`` (same file assumed)."""
@@ -61,7 +63,7 @@ class Diagnostic:
     def to_json(self) -> dict:
         return {
             "severity": self.severity,
-            "file": self.span.file if self.span else None,
+            "file": display_path(self.span.file) if self.span else None,
             "line": self.span.line if self.span else None,
             "column": self.span.column if self.span else None,
             "code": self.code,

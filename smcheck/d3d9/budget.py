@@ -27,6 +27,7 @@ from smcheck.d3d9 import profiles
 from smcheck.d3d9.cost import Counts, Violation, fits
 from smcheck.diagnostics import Diagnostic, SmcheckError, Span
 from smcheck.pipeline import Compiled, CompileError, compile_shader
+from smcheck.shipped import display_path
 
 
 @dataclass
@@ -68,8 +69,8 @@ def check_file(
     try:
         compiled = compile_shader(path, profile, defines=defines)
     except CompileError as exc:
-        return uncounted(str(path), exc)
-    return check_compiled(compiled, str(path))
+        return uncounted(display_path(path), exc)
+    return check_compiled(compiled, display_path(path))
 
 
 def check_compiled(compiled: Compiled, file: str | None = None, *, with_scene: bool = False, **scene_fields) -> BudgetResult:
@@ -136,7 +137,7 @@ def check_scene(
         scene = load_scene(scene_path)
     except SmcheckError as exc:
         return _unloadable_scene(scene_path, profile, exc.diagnostics)
-    shown = _display_path(scene.shader_path)
+    shown = display_path(scene.shader_path)
     scene_text = {str(scene.path): _read_text(scene.path)}
     fixed = scene_constants(scene)
     generic = _scene_build(scene, shown, scene_text, profile=profile, defines=defines)
@@ -172,15 +173,6 @@ def _unloadable_scene(scene_path, profile, diagnostics) -> ScenePair:
     sources = {str(scene_path): _read_text(scene_path)}
     return tuple(BudgetResult(str(scene_path), name, reason, diagnostics=list(diagnostics), sources=dict(sources),
                               scene=str(scene_path)) for _ in range(2))
-
-
-def _display_path(path: Path) -> str:
-    """``path`` relative to the working folder when it lies inside it (shipped shaders resolve to
-    an absolute path), else as is."""
-    try:
-        return str(Path(path).relative_to(Path.cwd()))
-    except ValueError:
-        return str(path)
 
 
 def _read_text(path) -> str:

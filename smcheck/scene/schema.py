@@ -24,6 +24,7 @@ from typing import Any, Callable, Mapping
 from smcheck.d3d9.profiles import names as profile_names
 from smcheck.diagnostics import Diagnostic, DiagnosticSink, SmcheckError, Span
 from smcheck.scene.images import MAX_SIDE, is_power_of_two
+from smcheck.shipped import resolve_name, shipped_dir
 
 try:  # Python >= 3.11
     import tomllib
@@ -415,14 +416,13 @@ def _table(key: tuple[str, ...]) -> str:
     return f"[{_name(key)}] " if key else ""
 
 
-def shipped_shader_dir() -> Path:
-    """The shaders and scenes installed with the package (``smcheck/shaders``)."""
-    return Path(__file__).resolve().parent.parent / "shaders"
-
-
 def resolve_shader(name: str, scene_dir: Path) -> Path | None:
-    """A shader path relative to the scene file, else a shipped shader name; None if neither."""
-    for candidate in (scene_dir / name, shipped_shader_dir() / name):
+    """A shader path relative to the scene file, else a shipped shader name (``ps30/a.frag`` or
+    ``smcheck:ps30/a.frag``); None if neither."""
+    if name.startswith("smcheck:"):
+        shipped = resolve_name(name)
+        return shipped if shipped.is_file() else None
+    for candidate in (scene_dir / name, shipped_dir() / name):
         if candidate.is_file():
             return candidate
     return None
@@ -450,7 +450,7 @@ def parse_scene(text: str, filename: str, base_dir: Path | None = None, sink: Di
     if shader and shader_path is None and (base_dir / shader).is_dir():
         reader.error(("shader",), f"shader: {shader!r} is a folder, expected a shader file", "E-scene-file")
     elif shader and shader_path is None:
-        reader.error(("shader",), f"shader: no file {shader!r} next to the scene nor among the shipped shaders ({shipped_shader_dir()})", "E-scene-file")
+        reader.error(("shader",), f"shader: no file {shader!r} next to the scene nor among the shipped shaders ({shipped_dir()})", "E-scene-file")
     scene = Scene(
         path=Path(filename),
         shader=shader or "",

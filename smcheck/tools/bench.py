@@ -132,13 +132,14 @@ class Settings:
 # ---------------------------------------------------------------- scenes
 def shipped_scene(name: str, resolution: int):
     from smcheck.scene.run import with_resolution
-    from smcheck.scene.schema import load_scene, shipped_shader_dir
+    from smcheck.scene.schema import load_scene
+    from smcheck.shipped import shipped_dir as shipped_shader_dir
 
     return with_resolution(load_scene(shipped_shader_dir() / "scenes" / name), resolution)
 
 
 def shader_path(name: str) -> Path:
-    from smcheck.scene.schema import shipped_shader_dir
+    from smcheck.shipped import shipped_dir as shipped_shader_dir
 
     return shipped_shader_dir() / name
 

@@ -18,7 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from smcheck.scene.schema import Scene, load_scene, shipped_shader_dir
+from smcheck.scene.schema import Scene, load_scene
+from smcheck.shipped import shipped_dir as shipped_shader_dir
 
 PANELS = (
     ("ps20/normal_map.frag", "normal mapping", "ps_2_0"),

@@ -210,7 +210,7 @@ def technique_of(name: str) -> str:
 
 
 def shipped_scenes() -> list[Path]:
-    from smcheck.scene.schema import shipped_shader_dir
+    from smcheck.shipped import shipped_dir as shipped_shader_dir
 
     return sorted((shipped_shader_dir() / "scenes").glob("*.toml"))
 
