@@ -37,13 +37,10 @@ class _Parser(argparse.ArgumentParser):
 
 
 def shipped_shader_dir() -> Path:
-    """The shipped shaders, relative to the working directory when inside it (shorter reports)."""
+    """The shipped shaders (reports name them through ``smcheck.shipped.display_path``)."""
     from smcheck.shipped import shipped_dir
 
-    try:
-        return shipped_dir().relative_to(Path.cwd())
-    except ValueError:
-        return shipped_dir()
+    return shipped_dir()
 
 
 def parse_defines(items: Sequence[str] | None) -> dict[str, str]:

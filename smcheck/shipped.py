@@ -31,13 +31,21 @@ def resolve_name(name: str) -> Path:
     return Path(name)
 
 
-@functools.lru_cache(maxsize=4096)
+@functools.cache
+def installed() -> bool:
+    """True for an installed copy; False in a source checkout, where ``smcheck/shaders`` is a link
+    to the top-level ``shaders/`` folder that the user edits (and reports name it so)."""
+    return not (Path(__file__).parent / "shaders").is_symlink()
+
+
 def _display(name: str, cwd: str) -> str:
     path = Path(name)
     if not path.is_absolute():
         return name  # as the user wrote it
     resolved = path.resolve()
-    for base, prefix in ((Path(cwd), ""), (shipped_dir(), PREFIX)):
+    # an installed package may well lie inside the working folder (a project's .venv)
+    bases = ((shipped_dir(), PREFIX), (Path(cwd), "")) if installed() else ((Path(cwd), ""), (shipped_dir(), PREFIX))
+    for base, prefix in bases:
         try:
             return prefix + resolved.relative_to(base).as_posix()
         except ValueError:

@@ -4,6 +4,7 @@ import json
 
 from smcheck.cli import main
 from smcheck.diagnostics import Span
+from smcheck import shipped
 from smcheck.shipped import display_path, resolve_name, shipped_dir
 
 
@@ -17,8 +18,16 @@ def test_names_outside_the_working_folder_use_the_package_prefix(tmp_path, monke
 
 
 def test_names_inside_a_checkout_stay_relative(monkeypatch):
+    monkeypatch.setattr(shipped, "installed", lambda: False)
     monkeypatch.chdir(shipped_dir().parent)
     assert display_path(shipped_dir() / "ps20" / "normal_map.frag") == f"{shipped_dir().name}/ps20/normal_map.frag"
+
+
+def test_an_installed_copy_inside_the_working_folder_still_uses_the_prefix(monkeypatch):
+    """A project's own .venv lies inside its folder: its shaders are not the project's files."""
+    monkeypatch.setattr(shipped, "installed", lambda: True)
+    monkeypatch.chdir(shipped_dir().parent)
+    assert display_path(shipped_dir() / "ps20" / "normal_map.frag") == "smcheck:ps20/normal_map.frag"
 
 
 def test_prefixed_names_resolve_to_the_installed_files():
