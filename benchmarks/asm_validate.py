@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 
-from smcheck import ir  # noqa: E402
+from smcheck.ir import nodes as ir  # noqa: E402
 from smcheck.d3d9.cost import count, fits  # noqa: E402
 from smcheck.diagnostics import SmcheckError  # noqa: E402
 from smcheck.d3d9.emit_asm import emit_asm, legalisation_slots, listing_slots, listing_temps  # noqa: E402
