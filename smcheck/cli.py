@@ -74,48 +74,99 @@ def expand_paths(paths: Sequence[str]) -> list[Path]:
     return files
 
 
+# ---------------------------------------------------------------- configuration (parse, budget)
+def load_configuration(args: argparse.Namespace):
+    """The project's configuration (``--config``, ``--no-config``, else found upward from the
+    working folder), its warnings printed; None when it is unusable (printed, exit 2)."""
+    from smcheck.config import ConfigError, discover
+
+    try:
+        config = discover(args.config, args.no_config)
+    except ConfigError as exc:
+        print_diagnostics(exc.diagnostics)
+        return None
+    print_warnings(config.warnings)
+    return config
+
+
+def project_files(paths: Sequence[str], config) -> list[Path]:
+    """The shader files to check: ``paths``, else the configuration's ``paths``, else the
+    shipped shaders; files the configuration excludes are skipped (also when named, as
+    pre-commit names them), with a note."""
+    files = expand_paths(paths or config.default_paths() or [str(shipped_shader_dir())])
+    kept = [f for f in files if not config.excluded(f)]
+    if len(kept) < len(files):
+        skipped = len(files) - len(kept)
+        print(f"smcheck: note: {skipped} file{'s' if skipped != 1 else ''} skipped by 'exclude' in {config.path}",
+              file=sys.stderr)
+    return kept
+
+
+def report_format(args: argparse.Namespace, config) -> str:
+    return args.format or config.format or "text"
+
+
 # ---------------------------------------------------------------- parse
 def cmd_parse(args: argparse.Namespace) -> int:
+    from smcheck.findings import format_parse_report
     from smcheck.frontend.glsl_ast import dump
 
+    config = load_configuration(args)
+    if config is None:
+        return EXIT_USAGE
+    fmt = report_format(args, config)
     defines = parse_defines(args.define)
-    status = EXIT_OK
-    for path in expand_paths(args.files or [str(shipped_shader_dir())]):
-        result = load_and_report(path, defines)
+    status, checked = EXIT_OK, []
+    for path in project_files(args.files, config):
+        result, kept, ignored = load_and_report(path, defines, config)
+        checked.append((str(path), result.ok, kept, ignored))
         if not result.ok:
             status = EXIT_FAIL
             continue
         if args.dump == "ast":
             print(f"// {path}")
             print(dump(result.unit, types=args.types))
-        elif not args.quiet:
+        elif not args.quiet and fmt == "text":
             print(f"{path}: ok (GLSL {result.unit.version}{' es' if result.unit.es else ''})")
+    if fmt != "text":
+        sys.stdout.write(format_parse_report(checked, fmt))
     return status
 
 
-def load_and_report(path: Path, defines: dict[str, str]):
-    """The front end on one shader file, its diagnostics printed to stderr."""
+def load_and_report(path: Path, defines: dict[str, str], config):
+    """The front end on one shader file with the configuration's defines under ``defines``; the
+    diagnostics no suppression ignores, printed to stderr; (result, those diagnostics, ignored)."""
+    from smcheck.diagnostics import format_diagnostic
     from smcheck.frontend.load import load_shader
+    from smcheck.suppress import Suppressions
 
-    result = load_shader(path, defines)
-    if result.sink.items:
-        print(result.sink.format(result.sources), file=sys.stderr)
-    return result
+    settings = config.settings_for(path)
+    result = load_shader(path, {**settings.defines, **defines})
+    found = Suppressions.collect(str(path), result.sources, settings.ignore)
+    kept, ignored = found.split(result.sink.items)
+    kept += found.warnings()
+    if kept:
+        print("\n".join(format_diagnostic(d, result.sources) for d in kept), file=sys.stderr)
+    return result, kept, ignored
 
 
 # ---------------------------------------------------------------- budget
 def cmd_budget(args: argparse.Namespace) -> int:
     from smcheck.d3d9 import report
 
+    config = load_configuration(args)
+    if config is None:
+        return EXIT_USAGE
+    fmt = report_format(args, config)
     defines = parse_defines(args.define)
     if args.scene:
         if args.paths:
             raise UsageError("give shader paths or --scene, not both (a scene names its shader)")
-        text, code = report.cmd_budget_scene(args.scene, args.profile, defines, args.format)
+        text, code = report.cmd_budget_scene(args.scene, args.profile, defines, fmt)
         (sys.stderr if code == EXIT_USAGE else sys.stdout).write(text)
         return code
-    files = expand_paths(args.paths or [str(shipped_shader_dir())])
-    text, code = report.cmd_budget_files(files, args.profile, defines, args.format)
+    files = project_files(args.paths, config)
+    text, code = report.cmd_budget_files(files, args.profile, defines, fmt, config=config)
     sys.stdout.write(text)
     return code
 
@@ -491,19 +542,23 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
     p = sub.add_parser("parse", help="preprocess, parse and type-check shaders")
-    p.add_argument("files", nargs="*", metavar="FILE", help="shader files or folders (default: the shipped shaders)")
+    p.add_argument("files", nargs="*", metavar="FILE",
+                   help="shader files or folders (default: the configuration's paths, else the shipped shaders)")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.add_argument("--dump", choices=["ast"], help="print the AST")
     p.add_argument("--types", action="store_true", help="with --dump ast: show the checker's types")
     p.add_argument("-q", "--quiet", action="store_true", help="print nothing for shaders that are fine")
+    _ci_arguments(p)
     p.set_defaults(func=cmd_parse)
 
     p = sub.add_parser("budget", help="count slots, registers and dependent reads against a D3D9 profile")
-    p.add_argument("paths", nargs="*", metavar="PATH", help="shader files or folders (default: the shipped shaders)")
-    p.add_argument("--profile", choices=profile_choices, help="profile for every shader (default: comment, folder, ps_3_0)")
+    p.add_argument("paths", nargs="*", metavar="PATH",
+                   help="shader files or folders (default: the configuration's paths, else the shipped shaders)")
+    p.add_argument("--profile", choices=profile_choices,
+                   help="profile for every shader (default: configuration override, comment, folder, configuration, ps_3_0)")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
-    p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
     p.add_argument("--scene", metavar="SCENE", help="also count the shader specialised on the scene's uniforms")
+    _ci_arguments(p)
     p.set_defaults(func=cmd_budget)
 
     p = sub.add_parser("bench", help="run time against error for every technique and quality setting")
@@ -575,6 +630,18 @@ def _user_error(exc: Exception) -> int | None:
         print(f"smcheck: error: {exc}", file=sys.stderr)
         return EXIT_FAIL
     return None
+
+
+def _ci_arguments(p: argparse.ArgumentParser) -> None:
+    """The report format and configuration options of ``parse`` and ``budget`` (docs/ci.md)."""
+    from smcheck.findings import FORMATS
+
+    p.add_argument("--format", choices=FORMATS,
+                   help="report format: text, json, sarif (SARIF 2.1.0), github (Actions annotations), "
+                        "markdown (a pull-request comment); default: the configuration's, else text")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--config", metavar="TOML", help="read this smcheck.toml or pyproject.toml instead of searching upward")
+    where.add_argument("--no-config", action="store_true", help="read no configuration file")
 
 
 def _stress_arguments(p: argparse.ArgumentParser) -> None:

@@ -27,6 +27,7 @@ from smcheck.d3d9 import profiles
 from smcheck.d3d9.cost import Counts, Violation, fits
 from smcheck.diagnostics import Diagnostic, SmcheckError, Span
 from smcheck.pipeline import Compiled, CompileError, compile_shader
+from smcheck.rules import budget_code
 
 
 @dataclass
@@ -43,6 +44,9 @@ class BudgetResult:
     scene: str | None = None
     fixed_uniforms: dict = field(default_factory=dict)
     removed: list[str] = field(default_factory=list)
+    # diagnostics a suppression ignored, each with SARIF's kind: 'inSource' (a comment) or
+    # 'external' (the configuration); their violations are no longer in ``violations``
+    suppressed: list[tuple[Diagnostic, str]] = field(default_factory=list)
 
     @property
     def fits(self) -> bool:
@@ -93,7 +97,7 @@ def check_compiled(compiled: Compiled, file: str | None = None, *, with_scene: b
     result.violations = fits(result.counts, compiled.profile)
     where = _main_span(compiled.frontend.unit)
     result.diagnostics.extend(
-        Diagnostic("error", v.span or where, v.message, code=f"E-budget-{v.key.replace('_', '-')}")
+        Diagnostic("error", v.span or where, v.message, code=budget_code(v.key))
         for v in result.violations
     )
     return result

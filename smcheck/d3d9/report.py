@@ -24,9 +24,13 @@ import sys
 from pathlib import Path
 from typing import Any, Mapping, Sequence, TextIO
 
+from smcheck import findings
+from smcheck.config import NO_CONFIG, Config, FileSettings
 from smcheck.d3d9 import budget, profiles
 from smcheck.d3d9.budget import BudgetResult, ScenePair
-from smcheck.diagnostics import SmcheckError, Span, format_diagnostic
+from smcheck.diagnostics import Diagnostic, SmcheckError, Span, format_diagnostic
+from smcheck.rules import budget_code
+from smcheck.suppress import Suppressions
 
 #: (JSON key, Counts attribute, Limits attribute, label in the text table)
 ROWS = (
@@ -41,6 +45,7 @@ ROWS = (
     ("executed_max", "executed_max", "executed_max", "executed (worst)"),
 )
 OK_MARK, BAD_MARK = "✓", "✗"
+IGNORED_MARK = "ignored"  # over the limit, but a suppression accepts it (smcheck.suppress)
 
 
 def _limits(profile: str) -> profiles.Limits | None:
@@ -117,10 +122,11 @@ def _reason_text(reason: str) -> str:
 def _table_rows(result: BudgetResult) -> list[tuple[str, str, str, str]]:
     limits = _limits(result.profile)
     bad = {v.key for v in result.violations}
+    ignored = _ignored_codes(result)
     rows = []
     for key, attr, lim, label in ROWS:
         used, limit = getattr(result.counts, attr), getattr(limits, lim)
-        mark = BAD_MARK if key in bad else OK_MARK
+        mark = BAD_MARK if key in bad else IGNORED_MARK if budget_code(key) in ignored else OK_MARK
         rows.append((label, "unbounded" if used is None else str(used), "-" if limit is None else str(limit), mark))
     return rows
 
@@ -202,9 +208,15 @@ def _verdict(result: BudgetResult) -> str:
     if result.fits:
         c, limit = result.counts, _limits(result.profile).total_slots
         room = f" ({c.total}/{limit} slots)" if limit is not None else f" ({c.total} slots)"
-        return f"  {OK_MARK} fits {result.profile}{room}"
+        ignored = sorted(_ignored_codes(result))
+        accepted = f"; ignored: {', '.join(ignored)}" if ignored else ""
+        return f"  {OK_MARK} fits {result.profile}{room}{accepted}"
     reasons = "; ".join(v.message for v in result.violations) or "see the diagnostics"
     return f"  {BAD_MARK} does not fit {result.profile}: {reasons}"
+
+
+def _ignored_codes(result: BudgetResult) -> set[str]:
+    return {d.code for d, _ in result.suppressed if d.code}
 
 
 def _summary(results: Sequence[BudgetResult]) -> str:
@@ -316,6 +328,121 @@ def format_value(value: Any) -> str:
     return f"{value:g}" if isinstance(value, float) else str(value)
 
 
+# ---------------------------------------------------------------- Markdown (a pull-request comment)
+def format_markdown(results: Sequence[BudgetResult]) -> str:
+    """A table with a row per shader and profile (each count as ``used / limit``, marked ✗ over
+    the limit or "ignored" when a suppression accepts it), the summary line and the table of findings, ready to post on a pull request."""
+    header = ["shader", "profile", *(label for _, _, _, label in ROWS), "result"]
+    lines = ["## smcheck budget", "", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for result in results:
+        cells = [f"`{findings.markdown_cell(findings.display_path(result.file))}`", result.profile,
+                 *_markdown_counts(result), findings.markdown_cell(_verdict(result).strip())]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", _summary(results), "", findings.format_markdown_findings(findings_of(results))]
+    return "\n".join(lines)
+
+
+def _markdown_counts(result: BudgetResult) -> list[str]:
+    if result.counts is None:
+        return ["-"] * len(ROWS)
+    cells = []
+    for _, used, limit, mark in _table_rows(result):
+        cell = f"{used} / {limit}" if limit != "-" else used
+        cells.append(cell if mark == OK_MARK else f"{cell} {mark}")
+    return cells
+
+
+# ---------------------------------------------------------------- findings for CI formats
+def findings_of(results: Sequence[BudgetResult]) -> list[findings.Finding]:
+    """Each result's diagnostics with its file, once (a shader checked against several profiles
+    has its front end's warnings in each result)."""
+    out = dict.fromkeys((r.file, d) for r in results for d in r.diagnostics)
+    return list(out)
+
+
+def suppressed_of(results: Sequence[BudgetResult]) -> list[tuple[str, Diagnostic, str]]:
+    out = dict.fromkeys((r.file, d, kind) for r in results for d, kind in r.suppressed)
+    return list(out)
+
+
+def format_results(results: Sequence[BudgetResult], fmt: str) -> str:
+    """The report of ``results`` in the format ``fmt`` (one of :data:`smcheck.findings.FORMATS`)."""
+    if fmt == "json":
+        return format_json(results) + "\n"
+    if fmt == "sarif":
+        return findings.format_sarif(findings_of(results), suppressed_of(results)) + "\n"
+    if fmt == "github":
+        lines = findings.format_github(findings_of(results))
+        return lines + "\n" if lines else ""
+    if fmt == "markdown":
+        return format_markdown(results) + "\n"
+    return format_text(results) + "\n"
+
+
+# ---------------------------------------------------------------- checking a project
+def check_files(
+    paths: Sequence[str | Path],
+    profile: str | None = None,
+    defines: Mapping[str, str] | None = None,
+    config: Config = NO_CONFIG,
+) -> list[BudgetResult]:
+    """Each shader against each profile it gets, with the configuration's defines under
+    ``defines`` and its suppressions and the shader's own applied."""
+    return [result for path in paths for result in check_shader(path, profile, defines, config)]
+
+
+def check_shader(path: str | Path, profile: str | None = None, defines: Mapping[str, str] | None = None,
+                 config: Config = NO_CONFIG) -> list[BudgetResult]:
+    """One shader's results (one per profile it gets), as :func:`check_files`."""
+    settings = config.settings_for(path)
+    merged = {**settings.defines, **(defines or {})}
+    group = []
+    for name, reason in profile_plan(path, profile, settings):
+        group.append(budget.check_file(path, name, merged))
+        if reason is not None:
+            group[-1].profile_reason = reason
+    apply_suppressions(group, settings)
+    return group
+
+
+def profile_plan(path: str | Path, profile: str | None, settings: FileSettings) -> list[tuple[str | None, str | None]]:
+    """(profile, reason) for each check of ``path``: ``--profile``; else an override's profiles;
+    else the shader's own choice (comment, folder), falling back to the configuration's
+    ``profile`` before the built-in default.  None: let the pipeline choose / keep its reason."""
+    if profile is not None:
+        return [(profile, None)]
+    if settings.profiles:
+        return [(name, "configuration") for name in settings.profiles]
+    if settings.default_profiles and _own_choice(path) == "default":
+        return [(name, "configuration") for name in settings.default_profiles]
+    return [(None, None)]
+
+
+def _own_choice(path: str | Path) -> str | None:
+    """Why the pipeline would pick the shader's profile by itself (None: the file is unreadable,
+    which the check reports)."""
+    from smcheck.pipeline import select_profile
+
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+    return select_profile(path, text).reason
+
+
+def apply_suppressions(group: Sequence[BudgetResult], settings: FileSettings) -> None:
+    """Move the diagnostics that a comment in the shader or the configuration ignores into
+    ``suppressed`` (with their violations), and add the suppressions' own warnings once."""
+    if not group:
+        return
+    found = Suppressions.collect(group[0].file, group[0].sources, settings.ignore)
+    for result in group:
+        result.diagnostics, result.suppressed = found.split(result.diagnostics)
+        ignored = _ignored_codes(result)
+        result.violations = [v for v in result.violations if budget_code(v.key) not in ignored]
+    group[0].diagnostics += found.warnings()
+
+
 # ---------------------------------------------------------------- the CLI's entries
 def cmd_budget_files(
     paths: Sequence[str | Path],
@@ -323,18 +450,20 @@ def cmd_budget_files(
     defines: Mapping[str, str] | None = None,
     fmt: str = "text",
     stderr: TextIO | None = None,
+    config: Config = NO_CONFIG,
 ) -> tuple[str, int]:
     """What ``smcheck budget FILE...`` prints on stdout, and its exit code (0 when every shader
     fits, else 1).  Diagnostics, located and with caret excerpts, go to ``stderr`` (default
-    ``sys.stderr``) as each shader is checked; the JSON report also carries them."""
+    ``sys.stderr``); the JSON, SARIF, GitHub and Markdown reports also carry them."""
     stderr = stderr if stderr is not None else sys.stderr
-    results = []
-    for path in paths:
-        results.append(budget.check_file(path, profile, defines))
-        for diag in results[-1].diagnostics:
-            print(format_diagnostic(diag, results[-1].sources), file=stderr)
-    text = format_json(results) + "\n" if fmt == "json" else format_text(results) + "\n"
-    return text, 0 if all(r.fits for r in results) else 1
+    results: list[BudgetResult] = []
+    for path in paths:  # diagnostics appear as each shader is checked
+        group = check_shader(path, profile, defines, config)
+        for result in group:
+            for diag in result.diagnostics:
+                print(format_diagnostic(diag, result.sources), file=stderr)
+        results += group
+    return format_results(results, fmt), 0 if all(r.fits for r in results) else 1
 
 
 def cmd_budget_scene(
@@ -353,8 +482,8 @@ def cmd_budget_scene(
     """
     stderr = stderr if stderr is not None else sys.stderr
     paths = [scene_path] if isinstance(scene_path, (str, Path)) else list(scene_path)
-    if fmt not in ("text", "json"):
-        return f"smcheck: error: unknown format {fmt!r} (text or json)\n", 2
+    if fmt not in findings.FORMATS:
+        return f"smcheck: error: unknown format {fmt!r} ({', '.join(findings.FORMATS)})\n", 2
     missing = [p for p in paths if not Path(p).exists()]
     if missing or not paths:
         return f"smcheck: error: {missing[0] if missing else '--scene'}: no such scene file\n", 2
@@ -368,5 +497,16 @@ def cmd_budget_scene(
             if diag not in printed:
                 printed.add(diag)
                 print(format_diagnostic(diag, special.sources), file=stderr)
-    text = format_scene_json(pairs) if fmt == "json" else format_scene_text(pairs)
-    return text, 0 if all(special.fits for _, special in pairs) else 1
+    return format_scene_results(pairs, fmt), 0 if all(special.fits for _, special in pairs) else 1
+
+
+def format_scene_results(pairs: Sequence[ScenePair], fmt: str) -> str:
+    """The ``--scene`` report in the format ``fmt``; SARIF, GitHub and Markdown report the findings
+    of both builds (a scene's verdict is its specialised build's)."""
+    if fmt == "json":
+        return format_scene_json(pairs)
+    if fmt in ("sarif", "github"):
+        return format_results([r for pair in pairs for r in pair], fmt)
+    if fmt == "markdown":
+        return format_markdown([special for _, special in pairs]) + "\n"
+    return format_scene_text(pairs)

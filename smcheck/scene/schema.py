@@ -439,7 +439,7 @@ def parse_scene(text: str, filename: str, base_dir: Path | None = None, sink: Di
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise SmcheckError(_toml_error(exc, filename, text)) from None
+        raise SmcheckError(toml_syntax_error(exc, filename, text)) from None
     spans = {k: Span(filename, line, col) for k, (line, col) in key_positions(text).items()}
     reader = _Reader(filename, spans, sink)
     top = reader.fields(data, (), TOP_KEYS)
@@ -483,7 +483,9 @@ def load_scene(path: str | Path, sink: DiagnosticSink | None = None) -> Scene:
     return parse_scene(text, str(path), path.parent, sink)
 
 
-def _toml_error(exc: Exception, filename: str, text: str | None = None) -> Diagnostic:
+def toml_syntax_error(exc: Exception, filename: str, text: str | None = None, code: str = "E-scene-syntax") -> Diagnostic:
+    """tomllib's error, located at the line and column it names (the scene loader's and the
+    configuration's)."""
     message = str(exc)
     found = re.search(r"\(at line (\d+), column (\d+)\)", message)
     at_end = re.search(r"\(at end of document\)", message)
@@ -496,7 +498,7 @@ def _toml_error(exc: Exception, filename: str, text: str | None = None) -> Diagn
         span = Span(filename, len(lines), len(lines[-1]) + 1)
     else:
         span = Span(filename, 1, 1)
-    return Diagnostic("error", span, f"TOML syntax error: {message}", "E-scene-syntax")
+    return Diagnostic("error", span, f"TOML syntax error: {message}", code)
 
 
 def _open_table(reader: _Reader, data: dict, name: str, check: Callable, identifiers: bool = False) -> dict:
