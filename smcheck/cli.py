@@ -162,13 +162,36 @@ def cmd_budget(args: argparse.Namespace) -> int:
     if args.scene:
         if args.paths:
             raise UsageError("give shader paths or --scene, not both (a scene names its shader)")
+        if args.baseline or args.write_baseline:
+            raise UsageError("--baseline and --write-baseline check shader files, not --scene")
         text, code = report.cmd_budget_scene(args.scene, args.profile, defines, fmt)
         (sys.stderr if code == EXIT_USAGE else sys.stdout).write(text)
         return code
+    if args.write_baseline is not None:
+        check_writable(Path(args.write_baseline), args.write_baseline)
+    baseline = read_baseline_or_none(args.baseline or (config.baseline_path() if not args.write_baseline else None))
     files = project_files(args.paths, config)
-    text, code = report.cmd_budget_files(files, args.profile, defines, fmt, config=config)
+    text, code = report.cmd_budget_files(files, args.profile, defines, fmt, config=config, baseline=baseline,
+                                         write_baseline=args.write_baseline)
     sys.stdout.write(text)
     return code
+
+
+def read_baseline_or_none(path: str | None):
+    """The baseline in ``path`` (None: none asked for); a missing or unreadable one is a usage
+    error (exit 2), located when the file is not a baseline."""
+    from smcheck.d3d9.baseline import read_baseline
+    from smcheck.diagnostics import SmcheckError
+
+    if path is None:
+        return None
+    if not Path(path).is_file():
+        raise UsageError(f"--baseline {path}: no such file (--write-baseline {path} records one)")
+    try:
+        return read_baseline(path)
+    except SmcheckError as exc:
+        print_diagnostics(exc.diagnostics)
+        raise UsageError(f"--baseline {path}: cannot use this file") from None
 
 
 # ---------------------------------------------------------------- ir
@@ -559,6 +582,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.add_argument("--scene", metavar="SCENE", help="also count the shader specialised on the scene's uniforms")
     _ci_arguments(p)
+    known = p.add_mutually_exclusive_group()
+    known.add_argument("--baseline", metavar="JSON",
+                       help="accept the overruns recorded in this file while their counts do not grow "
+                            "(default: the configuration's baseline)")
+    known.add_argument("--write-baseline", metavar="JSON", help="record this run's overruns in this file and exit 0")
     p.set_defaults(func=cmd_budget)
 
     p = sub.add_parser("bench", help="run time against error for every technique and quality setting")

@@ -10,6 +10,7 @@ table; :func:`load_config` reads and checks it.  The table (docs/ci.md has the r
     paths = ["shaders"]             # what a bare `smcheck budget` / `smcheck parse` checks
     exclude = ["shaders/vendor"]    # globs, relative to the configuration's folder
     ignore = ["W-qualifier"]        # codes ignored in every file
+    baseline = "budgets.json"       # accepted overruns (smcheck budget --write-baseline)
     [overrides."fallback/*.frag"]   # later tables win over earlier ones
     profile = "ps_2_0"
     defines = { STEPS = 8 }
@@ -87,6 +88,7 @@ class Config:
     exclude: tuple[str, ...] = ()
     ignore: Ignored = ()
     overrides: tuple[Override, ...] = ()
+    baseline: str | None = None  # as written, relative to the configuration's folder
     warnings: tuple[Diagnostic, ...] = ()
 
     @property
@@ -97,6 +99,10 @@ class Config:
     def default_paths(self) -> list[str]:
         """``paths`` as the working folder reaches them."""
         return [os.path.relpath(self.root / p) for p in self.paths]
+
+    def baseline_path(self) -> str | None:
+        """``baseline`` as the working folder reaches it."""
+        return os.path.relpath(self.root / self.baseline) if self.baseline is not None else None
 
     def settings_for(self, file: str | Path) -> FileSettings:
         matching = [o for o in self.overrides if self._matches(file, o.pattern)]
@@ -227,6 +233,12 @@ def _strings(value: Any) -> tuple[str, ...]:
     return tuple(value)
 
 
+def _string(value: Any) -> str:
+    if not isinstance(value, str) or not value:
+        raise _Bad(f"expected a file name, got {_describe(value)}")
+    return value
+
+
 def _profile_list(value: Any) -> tuple[str, ...]:
     names = (value,) if isinstance(value, str) else value
     if not isinstance(names, list | tuple) or not names or not all(isinstance(v, str) for v in names):
@@ -258,7 +270,7 @@ def _format(value: Any) -> str:
 
 _TOP_KEYS: dict[str, Callable[[Any], Any]] = {
     "profile": _profile_list, "defines": _define_table, "format": _format, "paths": _strings,
-    "exclude": _strings, "ignore": _strings, "overrides": lambda v: v,
+    "exclude": _strings, "ignore": _strings, "overrides": lambda v: v, "baseline": _string,
 }
 _OVERRIDE_KEYS: dict[str, Callable[[Any], Any]] = {"profile": _profile_list, "defines": _define_table,
                                                    "ignore": _strings}
@@ -277,6 +289,7 @@ class _Reader:
         return Config(path=path, profiles=top.get("profile"), defines=top.get("defines", {}), format=top.get("format"),
                       paths=top.get("paths", ()), exclude=top.get("exclude", ()),
                       ignore=self.codes(top.get("ignore", ()), ("ignore",)), overrides=overrides,
+                      baseline=top.get("baseline"),
                       warnings=tuple(d for d in self.sink.items if d.severity == "warning"))
 
     def override(self, pattern: str, body: Any) -> Override:

@@ -272,3 +272,71 @@ def test_pre_commit_hook_runs_a_real_command():
     assert re.search(r"^\s+language: python$", text, re.MULTILINE)
     files = re.search(r"^\s+files: (.+)$", text, re.MULTILINE).group(1).strip("'\"")
     assert re.search(files, "shaders/a.frag") and not re.search(files, "shaders/a.vert")
+
+
+# ---------------------------------------------------------------- baselines
+def test_a_baseline_accepts_todays_overruns_and_fails_on_growth(project, capsys):
+    write(project, "big.frag", OVERFLOW.format(above=""))
+    write(project, "ok.frag", FITS)
+    code, _, err = smcheck(capsys, "budget", "big.frag", "ok.frag", "--write-baseline", "budgets.json")
+    assert code == 0 and "smcheck: wrote budgets.json: 3 overruns accepted" in err
+    recorded = json.loads((project / "budgets.json").read_text())
+    assert recorded["smcheck_baseline"] == 1
+    assert [(e["file"], e["profile"], e["code"], e["used"], e["limit"]) for e in recorded["overruns"]] == [
+        ("big.frag", "ps_2_0", "E-budget-arithmetic", 111, 64),
+        ("big.frag", "ps_2_0", "E-budget-executed-max", 111, 96),
+        ("big.frag", "ps_2_0", "E-budget-total", 111, 96)]
+    code, out, err = smcheck(capsys, "budget", "big.frag", "ok.frag", "--baseline", "budgets.json")
+    assert code == 0 and "error:" not in err and "2 shaders: 2 fit" in out
+    write(project, "big.frag", OVERFLOW.format(above="").replace("gl_FragColor = v;", "gl_FragColor = sin(v);"))
+    code, out, err = smcheck(capsys, "budget", "big.frag", "--baseline", "budgets.json", "--format", "github")
+    assert code == 1 and out.splitlines()[0] == (
+        "::error file=big.frag,line=3,col=6,endColumn=10,title=smcheck E-budget-arithmetic::"
+        "too many arithmetic instruction slots: 146 > 64 (ps_2_0)%0Abig.frag:3:6: note: the baseline budgets.json "
+        "accepts up to 111")
+
+
+def test_a_new_overrun_is_not_in_the_baseline(project, capsys):
+    write(project, "ok.frag", FITS)
+    assert smcheck(capsys, "budget", "ok.frag", "--write-baseline", "budgets.json")[0] == 0
+    write(project, "big.frag", OVERFLOW.format(above=""))
+    code, _, err = smcheck(capsys, "budget", "big.frag", "ok.frag", "--baseline", "budgets.json")
+    assert code == 1 and "big.frag:3:6: error: too many arithmetic" in err and "note:" not in err
+
+
+def test_the_configured_baseline_is_read_from_the_configurations_folder(project, capsys, monkeypatch):
+    write(project, "big.frag", OVERFLOW.format(above=""))
+    assert smcheck(capsys, "budget", "big.frag", "--write-baseline", "budgets.json")[0] == 0
+    write(project, "smcheck.toml", 'baseline = "budgets.json"\n')
+    (project / "sub").mkdir()
+    monkeypatch.chdir(project / "sub")
+    assert smcheck(capsys, "budget", "../big.frag")[0] == 0
+    assert smcheck(capsys, "budget", "../big.frag", "--no-config")[0] == 1
+
+
+def test_a_shader_with_errors_leaves_the_baseline_alone(project, capsys):
+    write(project, "budgets.json", "precious")
+    write(project, "bad.frag", "void main() { gl_FragColor = vec4(1.0) }\n")
+    code, _, err = smcheck(capsys, "budget", "bad.frag", "--write-baseline", "budgets.json")
+    assert code == 1 and "budgets.json not written: bad.frag has errors that are not budget overruns" in err
+    assert (project / "budgets.json").read_text() == "precious"
+
+
+@pytest.mark.parametrize("text, message", [
+    ('{"a": ', "budgets.json:1:7: error: not JSON: Expecting value"),
+    ("[]", 'budgets.json:1:1: error: not a smcheck baseline: expected an object with "smcheck_baseline": 1'),
+    ('{"smcheck_baseline": 1, "overruns": [{"file": "a"}]}', "not a smcheck baseline: missing key 'profile'"),
+    ('{"smcheck_baseline": 1, "overruns": [{"file": "a", "profile": "ps_2_0", "code": "E-budget-total", '
+     '"used": "9", "limit": 1}]}', "used and limit integers or null"),
+])
+def test_a_bad_baseline_is_a_usage_error(project, capsys, text, message):
+    write(project, "budgets.json", text)
+    write(project, "ok.frag", FITS)
+    code, _, err = smcheck(capsys, "budget", "ok.frag", "--baseline", "budgets.json")
+    assert code == 2 and message in err and "smcheck: error: --baseline budgets.json: cannot use this file" in err
+
+
+def test_a_missing_baseline_is_a_usage_error(project, capsys):
+    write(project, "ok.frag", FITS)
+    code, _, err = smcheck(capsys, "budget", "ok.frag", "--baseline", "nope.json")
+    assert code == 2 and "--baseline nope.json: no such file (--write-baseline nope.json records one)" in err

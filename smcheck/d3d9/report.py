@@ -1,13 +1,17 @@
-"""The budget reports of ``smcheck budget``: text and JSON, per shader and per scene.
+"""The budget reports of ``smcheck budget``: text, JSON, SARIF, GitHub and Markdown, per shader
+and per scene.
 
 The ``format_*`` functions turn :class:`~smcheck.d3d9.budget.BudgetResult` values into text and
-compute nothing: :func:`format_text` / :func:`format_json` for shader files,
-:func:`format_scene_text` / :func:`format_scene_json` for ``--scene`` (a generic and a
-specialised result per scene, side by side).  The text has a fixed width, so it never depends on
-the terminal; ``rich`` draws the tables when it is installed.
+compute nothing: :func:`format_text` / :func:`format_json` / :func:`format_markdown` for shader
+files, :func:`format_scene_text` / :func:`format_scene_json` for ``--scene`` (a generic and a
+specialised result per scene, side by side); :func:`format_results` picks one by name, and SARIF
+and GitHub annotations come from :mod:`smcheck.findings`.  The text has a fixed width, so it
+never depends on the terminal; ``rich`` draws the tables when it is installed.
 
-:func:`cmd_budget_files` and :func:`cmd_budget_scene` are the CLI's entries: they run the checks
-of :mod:`smcheck.d3d9.budget`, print the diagnostics and return the report and the exit code.
+:func:`check_files` applies a project's configuration (:mod:`smcheck.config`: profiles, defines)
+and its suppressions (:mod:`smcheck.suppress`) to the checks of :mod:`smcheck.d3d9.budget`.
+:func:`cmd_budget_files` and :func:`cmd_budget_scene` are the CLI's entries: they run the checks,
+print the diagnostics and return the report and the exit code.
 
     >>> format_value((1.0, 0.5)), format_value(True), format_value(0.05)
     ('(1, 0.5)', 'true', '0.05')
@@ -27,9 +31,10 @@ from typing import Any, Mapping, Sequence, TextIO
 from smcheck import findings
 from smcheck.config import NO_CONFIG, Config, FileSettings
 from smcheck.d3d9 import budget, profiles
+from smcheck.d3d9.baseline import Baseline, apply_baseline, baseline_text
 from smcheck.d3d9.budget import BudgetResult, ScenePair
 from smcheck.diagnostics import Diagnostic, SmcheckError, Span, format_diagnostic
-from smcheck.rules import budget_code
+from smcheck.rules import BUDGET_PREFIX, budget_code
 from smcheck.suppress import Suppressions
 
 #: (JSON key, Counts attribute, Limits attribute, label in the text table)
@@ -451,19 +456,47 @@ def cmd_budget_files(
     fmt: str = "text",
     stderr: TextIO | None = None,
     config: Config = NO_CONFIG,
+    baseline: Baseline | None = None,
+    write_baseline: str | Path | None = None,
 ) -> tuple[str, int]:
     """What ``smcheck budget FILE...`` prints on stdout, and its exit code (0 when every shader
     fits, else 1).  Diagnostics, located and with caret excerpts, go to ``stderr`` (default
-    ``sys.stderr``); the JSON, SARIF, GitHub and Markdown reports also carry them."""
+    ``sys.stderr``); the JSON, SARIF, GitHub and Markdown reports also carry them.
+
+    ``baseline`` holds the accepted overruns (:mod:`smcheck.d3d9.baseline`);
+    ``write_baseline`` records this run's overruns there instead of failing on them (exit 0
+    unless a shader has other errors, which leave the file as it was).
+    """
     stderr = stderr if stderr is not None else sys.stderr
     results: list[BudgetResult] = []
     for path in paths:  # diagnostics appear as each shader is checked
         group = check_shader(path, profile, defines, config)
+        if baseline is not None:
+            apply_baseline(group, baseline)
         for result in group:
             for diag in result.diagnostics:
                 print(format_diagnostic(diag, result.sources), file=stderr)
         results += group
+    if write_baseline is not None:
+        return format_results(results, fmt), _write_baseline(results, Path(write_baseline), stderr)
     return format_results(results, fmt), 0 if all(r.fits for r in results) else 1
+
+
+def _write_baseline(results: Sequence[BudgetResult], path: Path, stderr: TextIO) -> int:
+    """Record the overruns of ``results`` in ``path``: exit 0, or 1 (nothing written) when a
+    shader has errors a baseline cannot hold."""
+    from smcheck.output import replace_files, text_writer
+
+    unusable = [r.file for r in results if not r.compiled or any(
+        d.severity == "error" and not (d.code or "").startswith(BUDGET_PREFIX) for d in r.diagnostics)]
+    if unusable:
+        print(f"smcheck: error: {path} not written: {', '.join(unusable)} "
+              f"{'has' if len(unusable) == 1 else 'have'} errors that are not budget overruns", file=stderr)
+        return 1
+    replace_files([(path, text_writer(baseline_text(results, path)))])
+    overruns = sum(len(r.violations) for r in results)
+    print(f"smcheck: wrote {path}: {overruns} overrun{'s' if overruns != 1 else ''} accepted", file=stderr)
+    return 0
 
 
 def cmd_budget_scene(
