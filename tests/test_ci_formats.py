@@ -340,3 +340,9 @@ def test_a_missing_baseline_is_a_usage_error(project, capsys):
     write(project, "ok.frag", FITS)
     code, _, err = smcheck(capsys, "budget", "ok.frag", "--baseline", "nope.json")
     assert code == 2 and "--baseline nope.json: no such file (--write-baseline nope.json records one)" in err
+
+
+def test_docs_list_every_rule():
+    text = (ROOT / "docs" / "ci.md").read_text().split("## Rule codes")[1]
+    listed = set(re.findall(r"^\| `([^`]+)` \|", text, re.MULTILINE))
+    assert listed == set(RULES)
