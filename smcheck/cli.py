@@ -97,7 +97,7 @@ def project_files(paths: Sequence[str], config) -> list[Path]:
     kept = [f for f in files if not config.excluded(f)]
     if len(kept) < len(files):
         skipped = len(files) - len(kept)
-        print(f"smcheck: note: {skipped} file{'s' if skipped != 1 else ''} skipped by 'exclude' in {config.path}",
+        print(f"smcheck: note: {skipped} file{'s' if skipped != 1 else ''} skipped by 'exclude' in {config.shown}",
               file=sys.stderr)
     return kept
 
@@ -115,6 +115,8 @@ def cmd_parse(args: argparse.Namespace) -> int:
     if config is None:
         return EXIT_USAGE
     fmt = report_format(args, config)
+    if args.dump and fmt != "text":
+        raise UsageError(f"--dump prints the AST as text; it cannot be combined with --format {fmt}")
     defines = parse_defines(args.define)
     status, checked = EXIT_OK, []
     for path in project_files(args.files, config):

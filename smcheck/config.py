@@ -92,6 +92,11 @@ class Config:
     warnings: tuple[Diagnostic, ...] = ()
 
     @property
+    def shown(self) -> str:
+        """The file's name in messages (relative to the working folder)."""
+        return _shown(self.path) if self.path is not None else "(no configuration)"
+
+    @property
     def root(self) -> Path:
         """The folder the globs and paths are relative to."""
         return self.path.parent if self.path is not None else Path.cwd()

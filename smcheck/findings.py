@@ -146,7 +146,7 @@ def _github_line(file: str, diag: Diagnostic) -> str:
             properties.append(("endLine", str(span.end_line)))
         elif span.end_column is not None:
             properties.append(("endColumn", str(span.end_column)))
-    properties.append(("title", f"smcheck {rule_id(diag)}"))
+    properties.append(("title", f"smcheck {diag.code}" if diag.code else "smcheck"))
     message = "\n".join([diag.message, *(n.headline() for n in diag.notes)])
     props = ",".join(f"{k}={escape_property(v)}" for k, v in properties)
     return f"::{_GITHUB_COMMAND[diag.severity]} {props}::{escape_data(message)}"

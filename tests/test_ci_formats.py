@@ -146,7 +146,7 @@ def test_github_escapes_file_names_messages_and_notes():
 
 def test_github_without_a_location_or_a_code():
     diag = Diagnostic("error", None, "cannot compile")
-    assert format_github([("x.frag", diag)]) == "::error file=x.frag,title=smcheck smcheck::cannot compile"
+    assert format_github([("x.frag", diag)]) == "::error file=x.frag,title=smcheck::cannot compile"
 
 
 def test_github_prints_nothing_when_everything_fits(project, capsys):
@@ -346,3 +346,9 @@ def test_docs_list_every_rule():
     text = (ROOT / "docs" / "ci.md").read_text().split("## Rule codes")[1]
     listed = set(re.findall(r"^\| `([^`]+)` \|", text, re.MULTILINE))
     assert listed == set(RULES)
+
+
+def test_dump_cannot_be_mixed_with_a_machine_format(project, capsys):
+    write(project, "ok.frag", FITS)
+    code, out, err = smcheck(capsys, "parse", "ok.frag", "--dump", "ast", "--format", "json")
+    assert code == 2 and out == "" and "--dump prints the AST as text" in err

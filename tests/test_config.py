@@ -136,7 +136,7 @@ def test_paths_and_exclude(project, capsys, monkeypatch):
     monkeypatch.chdir(project / "sub")  # the paths are the configuration's, not the working folder's
     code, out, err = smcheck(capsys, "budget")
     assert code == 0 and out.startswith("../shaders/a.frag: ps_3_0") and "1 shader:" in out
-    assert "smcheck: note: 2 files skipped by 'exclude'" in err
+    assert "smcheck: note: 2 files skipped by 'exclude' in ../smcheck.toml" in err
     code, out, _ = smcheck(capsys, "parse", "../shaders/vendor/v.frag")  # named files too (pre-commit)
     assert code == 0 and out == ""
 
