@@ -171,7 +171,11 @@ def cmd_budget(args: argparse.Namespace) -> int:
         return code
     if args.write_baseline is not None:
         check_writable(Path(args.write_baseline), args.write_baseline)
-    baseline = read_baseline_or_none(args.baseline or (config.baseline_path() if not args.write_baseline else None))
+    if args.baseline is not None:
+        baseline = read_baseline_or_none(args.baseline, "--baseline")
+    else:  # --write-baseline reads none
+        configured = config.baseline_path() if not args.write_baseline else None
+        baseline = read_baseline_or_none(configured, f"baseline (from {config.shown})")
     files = project_files(args.paths, config)
     text, code = report.cmd_budget_files(files, args.profile, defines, fmt, config=config, baseline=baseline,
                                          write_baseline=args.write_baseline)
@@ -179,21 +183,21 @@ def cmd_budget(args: argparse.Namespace) -> int:
     return code
 
 
-def read_baseline_or_none(path: str | None):
+def read_baseline_or_none(path: str | None, asked_by: str):
     """The baseline in ``path`` (None: none asked for); a missing or unreadable one is a usage
-    error (exit 2), located when the file is not a baseline."""
+    error (exit 2) naming ``asked_by``, located when the file is not a baseline."""
     from smcheck.d3d9.baseline import read_baseline
     from smcheck.diagnostics import SmcheckError
 
     if path is None:
         return None
     if not Path(path).is_file():
-        raise UsageError(f"--baseline {path}: no such file (--write-baseline {path} records one)")
+        raise UsageError(f"{asked_by} {path}: no such file (--write-baseline {path} records one)")
     try:
         return read_baseline(path)
     except SmcheckError as exc:
         print_diagnostics(exc.diagnostics)
-        raise UsageError(f"--baseline {path}: cannot use this file") from None
+        raise UsageError(f"{asked_by} {path}: cannot use this file") from None
 
 
 # ---------------------------------------------------------------- ir

@@ -352,3 +352,12 @@ def test_dump_cannot_be_mixed_with_a_machine_format(project, capsys):
     write(project, "ok.frag", FITS)
     code, out, err = smcheck(capsys, "parse", "ok.frag", "--dump", "ast", "--format", "json")
     assert code == 2 and out == "" and "--dump prints the AST as text" in err
+
+
+def test_a_missing_configured_baseline_names_the_configuration(project, capsys):
+    write(project, "smcheck.toml", 'baseline = "budgets.json"\n')
+    write(project, "ok.frag", FITS)
+    code, _, err = smcheck(capsys, "budget", "ok.frag")
+    assert code == 2 and "baseline (from smcheck.toml) budgets.json: no such file" in err
+    assert smcheck(capsys, "budget", "ok.frag", "--write-baseline", "budgets.json")[0] == 0
+    assert smcheck(capsys, "budget", "ok.frag")[0] == 0

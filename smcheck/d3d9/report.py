@@ -50,7 +50,7 @@ ROWS = (
     ("executed_max", "executed_max", "executed_max", "executed (worst)"),
 )
 OK_MARK, BAD_MARK = "✓", "✗"
-IGNORED_MARK = "ignored"  # over the limit, but a suppression accepts it (smcheck.suppress)
+IGNORED_MARK = "ignored"  # over the limit, but a suppression or the baseline accepts it
 
 
 def _limits(profile: str) -> profiles.Limits | None:
