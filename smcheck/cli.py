@@ -1,7 +1,8 @@
 """Command-line interface: parses the arguments and hands each sub-command to its stage.
 
-Results go to stdout, diagnostics to stderr.  The stages do the work: ``pipeline.compile_shader``
-compiles, ``d3d9.budget`` checks budgets and ``d3d9.report`` reports them,
+Results go to stdout, diagnostics to stderr.  The stages do the work: ``config`` reads the
+project's settings for ``parse`` and ``budget``, ``pipeline.compile_shader`` compiles,
+``d3d9.budget`` checks budgets and ``d3d9.report`` reports them (``findings`` in the CI formats),
 ``scene.run`` / ``gpu.render`` draw, ``tools.bench`` / ``tools.stress`` measure, and every file is
 written through ``output`` (temporary name, renamed on success).
 
@@ -93,7 +94,13 @@ def project_files(paths: Sequence[str], config) -> list[Path]:
     """The shader files to check: ``paths``, else the configuration's ``paths``, else the
     shipped shaders; files the configuration excludes are skipped (also when named, as
     pre-commit names them), with a note."""
-    files = expand_paths(paths or config.default_paths() or [str(shipped_shader_dir())])
+    if not paths and config.paths:
+        try:
+            files = expand_paths(config.default_paths())
+        except UsageError as exc:
+            raise UsageError(f"{exc} ('paths' in {config.shown})") from None
+    else:
+        files = expand_paths(paths or [str(shipped_shader_dir())])
     kept = [f for f in files if not config.excluded(f)]
     if len(kept) < len(files):
         skipped = len(files) - len(kept)

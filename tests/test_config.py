@@ -208,3 +208,9 @@ def test_unknown_ignore_code_in_the_configuration_is_a_warning(project, capsys):
     code, _, err = smcheck(capsys, "budget", "s.frag")
     assert code == 0
     assert err.startswith(f"{CONFIG_NAME}:1:1: warning: unknown code 'W-qualifer' (did you mean 'W-qualifier'?)")
+
+
+def test_a_configured_path_that_does_not_exist_names_the_configuration(project, capsys):
+    write(project, CONFIG_NAME, 'paths = ["shaderz"]\n')
+    code, _, err = smcheck(capsys, "budget")
+    assert code == 2 and err.strip() == "smcheck: error: shaderz: no such file or directory ('paths' in smcheck.toml)"
