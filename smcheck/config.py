@@ -57,7 +57,7 @@ class ConfigError(SmcheckError):
     """The configuration cannot be used (the CLI exits 2)."""
 
 
-Ignored = tuple[tuple[str, Span], ...]  # (code, where the configuration names it)
+IgnoredCodes = tuple[tuple[str, Span], ...]  # (code, where the configuration names it)
 
 
 @dataclass(frozen=True)
@@ -67,7 +67,7 @@ class FileSettings:
     profiles: tuple[str, ...] | None = None  # from an override: used like --profile
     default_profiles: tuple[str, ...] | None = None  # when no comment or folder picks one
     defines: dict[str, str] = field(default_factory=dict)
-    ignore: Ignored = ()
+    ignore: IgnoredCodes = ()
 
 
 @dataclass(frozen=True)
@@ -75,7 +75,7 @@ class Override:
     pattern: str
     profiles: tuple[str, ...] | None
     defines: dict[str, str]
-    ignore: Ignored
+    ignore: IgnoredCodes
 
 
 @dataclass(frozen=True)
@@ -86,7 +86,7 @@ class Config:
     format: str | None = None
     paths: tuple[str, ...] = ()  # as written, relative to the configuration's folder
     exclude: tuple[str, ...] = ()
-    ignore: Ignored = ()
+    ignore: IgnoredCodes = ()
     overrides: tuple[Override, ...] = ()
     baseline: str | None = None  # as written, relative to the configuration's folder
     warnings: tuple[Diagnostic, ...] = ()
@@ -324,7 +324,7 @@ class _Reader:
                 self.error(where, str(exc))
         return out
 
-    def codes(self, codes: tuple[str, ...], key: tuple[str, ...]) -> Ignored:
+    def codes(self, codes: tuple[str, ...], key: tuple[str, ...]) -> IgnoredCodes:
         span = self.span(key)
         for code in codes:
             if code not in RULES:
