@@ -361,3 +361,15 @@ def test_a_missing_configured_baseline_names_the_configuration(project, capsys):
     assert code == 2 and "baseline (from smcheck.toml) budgets.json: no such file" in err
     assert smcheck(capsys, "budget", "ok.frag", "--write-baseline", "budgets.json")[0] == 0
     assert smcheck(capsys, "budget", "ok.frag")[0] == 0
+
+
+def test_the_ci_formats_and_the_configuration_import_no_numpy(project):
+    import subprocess
+    import sys
+
+    write(project, "smcheck.toml", 'profile = "ps_2_0"\nformat = "sarif"\n')
+    write(project, "ok.frag", FITS)
+    code = ("import sys; from smcheck.cli import main; main(['budget', 'ok.frag']); main(['parse', 'ok.frag']); "
+            "print('numpy' in sys.modules, 'moderngl' in sys.modules)")
+    done = subprocess.run([sys.executable, "-c", code], cwd=project, capture_output=True, text=True)
+    assert done.stdout.strip().endswith("False False"), done.stderr
