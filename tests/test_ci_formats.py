@@ -373,3 +373,22 @@ def test_the_ci_formats_and_the_configuration_import_no_numpy(project):
             "print('numpy' in sys.modules, 'moderngl' in sys.modules)")
     done = subprocess.run([sys.executable, "-c", code], cwd=project, capture_output=True, text=True)
     assert done.stdout.strip().endswith("False False"), done.stderr
+
+
+def test_the_baseline_table_shows_growth_and_fixes(project, capsys):
+    write(project, "big.frag", OVERFLOW.format(above=""))
+    write(project, "small.frag", OVERFLOW.format(above=""))
+    assert smcheck(capsys, "budget", "big.frag", "small.frag", "--write-baseline", "budgets.json")[0] == 0
+    write(project, "big.frag", OVERFLOW.format(above="").replace("gl_FragColor = v;", "gl_FragColor = sin(v);"))
+    write(project, "small.frag", FITS.replace("void main", "// smcheck: profile=ps_2_0\nvoid main"))
+    code, out, _ = smcheck(capsys, "budget", "big.frag", "small.frag", "--baseline", "budgets.json")
+    table = out.split("baseline budgets.json:\n")[1].splitlines()
+    assert code == 1 and [line.split() for line in table[:4]] == [
+        ["shader", "profile", "code", "baseline", "now", "delta"],
+        ["big.frag", "ps_2_0", "E-budget-arithmetic", "111", "146", "+35", "grew"],
+        ["big.frag", "ps_2_0", "E-budget-executed-max", "111", "146", "+35", "grew"],
+        ["big.frag", "ps_2_0", "E-budget-total", "111", "146", "+35", "grew"]]
+    assert table[4].split() == ["small.frag", "ps_2_0", "E-budget-arithmetic", "111", "3", "-108", "fixed"]
+    out = smcheck(capsys, "budget", "small.frag", "--baseline", "budgets.json", "--format", "markdown")[1]
+    assert "### baseline `budgets.json`" in out
+    assert "| `small.frag` | ps_2_0 | `E-budget-total` | 111 | 3 | -108 | fixed |" in out

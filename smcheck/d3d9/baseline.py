@@ -3,8 +3,9 @@
 ``smcheck budget --write-baseline budgets.json`` records every budget overrun (shader, profile,
 code, count and limit); ``smcheck budget --baseline budgets.json`` then accepts a recorded
 overrun while its count stays at or below the recorded one.  A new overrun, or one whose count
-grew, fails as before, with a note saying what the baseline holds.  Files are named relative to
-the baseline's folder, so the file means the same from any working folder.
+grew, fails as before, with a note saying what the baseline holds; :func:`deltas` compares each
+recorded overrun with today's count for the report's table.  Files are named relative to the
+baseline's folder, so the file means the same from any working folder.
 
     >>> entry = Entry("a.frag", "ps_2_0", "E-budget-arithmetic", 80, 64)
     >>> Baseline({entry.key: entry}).accepts(entry.key, 80), Baseline({entry.key: entry}).accepts(entry.key, 81)
@@ -22,7 +23,7 @@ from typing import Sequence
 
 from smcheck.d3d9.budget import BudgetResult
 from smcheck.diagnostics import Diagnostic, SmcheckError, Span
-from smcheck.rules import budget_code
+from smcheck.rules import BUDGET_RULES, budget_code
 
 FORMAT_KEY = "smcheck_baseline"
 FORMAT_VERSION = 1
@@ -126,3 +127,42 @@ def baseline_text(results: Sequence[BudgetResult], path: Path) -> str:
     data = {FORMAT_KEY: FORMAT_VERSION, "overruns": [
         {"file": e.file, "profile": e.profile, "code": e.code, "used": e.used, "limit": e.limit} for e in entries]}
     return json.dumps(data, indent=2) + "\n"
+
+
+@dataclass(frozen=True)
+class Delta:
+    """A recorded overrun against this run: ``status`` is 'accepted' (still over, not grown),
+    'grew' (fails), 'fixed' (within the limit now: --write-baseline tightens the file) or
+    'not counted' (the shader has errors)."""
+
+    file: str
+    profile: str
+    code: str
+    recorded: int | None
+    now: int | None
+    status: str
+
+
+def deltas(results: Sequence[BudgetResult], baseline: Baseline) -> list[Delta]:
+    """Each recorded overrun of the shaders and profiles in ``results`` (after
+    :func:`apply_baseline`), in the baseline's order."""
+    checked = {(baseline.name(r.file), r.profile): r for r in results}
+    return [_delta(checked[e.file, e.profile], e) for e in sorted(baseline.entries.values(), key=lambda e: e.key)
+            if (e.file, e.profile) in checked]
+
+
+_COUNT_OF_CODE = {budget_code(key): key for key in BUDGET_RULES}
+
+
+def _delta(result: BudgetResult, entry: Entry) -> Delta:
+    def delta(now: int | None, status: str) -> Delta:
+        return Delta(entry.file, entry.profile, entry.code, entry.used, now, status)
+
+    if result.counts is None:
+        return delta(None, "not counted")
+    now = getattr(result.counts, _COUNT_OF_CODE.get(entry.code, ""), None)
+    failing = {budget_code(v.key) for v in result.violations}
+    over = failing | {d.code for d, _ in result.suppressed}
+    if entry.code not in over:
+        return delta(now, "fixed")
+    return delta(now, "grew" if entry.code in failing else "accepted")

@@ -31,7 +31,7 @@ from typing import Any, Mapping, Sequence, TextIO
 from smcheck import findings
 from smcheck.config import NO_CONFIG, Config, FileSettings
 from smcheck.d3d9 import budget, profiles
-from smcheck.d3d9.baseline import Baseline, apply_baseline, baseline_text
+from smcheck.d3d9.baseline import Baseline, Delta, apply_baseline, baseline_text, deltas
 from smcheck.d3d9.budget import BudgetResult, ScenePair
 from smcheck.diagnostics import Diagnostic, SmcheckError, Span, format_diagnostic
 from smcheck.rules import BUDGET_PREFIX, budget_code
@@ -370,8 +370,9 @@ def suppressed_of(results: Sequence[BudgetResult]) -> list[tuple[str, Diagnostic
     return list(out)
 
 
-def format_results(results: Sequence[BudgetResult], fmt: str) -> str:
-    """The report of ``results`` in the format ``fmt`` (one of :data:`smcheck.findings.FORMATS`)."""
+def format_results(results: Sequence[BudgetResult], fmt: str, baseline: Baseline | None = None) -> str:
+    """The report of ``results`` in the format ``fmt`` (one of :data:`smcheck.findings.FORMATS`);
+    text and Markdown end with the table of ``baseline``'s overruns against this run."""
     if fmt == "json":
         return format_json(results) + "\n"
     if fmt == "sarif":
@@ -379,9 +380,39 @@ def format_results(results: Sequence[BudgetResult], fmt: str) -> str:
     if fmt == "github":
         lines = findings.format_github(findings_of(results))
         return lines + "\n" if lines else ""
+    rows = deltas(results, baseline) if baseline is not None else None
     if fmt == "markdown":
-        return format_markdown(results) + "\n"
-    return format_text(results) + "\n"
+        return format_markdown(results) + (_markdown_deltas(rows, baseline) if rows else "") + "\n"
+    return format_text(results) + (_text_deltas(rows, baseline) + "\n" if rows else "") + "\n"
+
+
+def _delta_cells(delta: Delta) -> tuple[str, str, str, str, str, str]:
+    def number(n: int | None) -> str:
+        return "-" if n is None else str(n)
+
+    known = delta.now is not None and delta.recorded is not None
+    change = (f"{delta.now - delta.recorded:+d}" if delta.now != delta.recorded else "0") if known else ""
+    return (delta.file, delta.profile, delta.code, number(delta.recorded), number(delta.now), change)
+
+
+def _text_deltas(rows: Sequence[Delta], baseline: Baseline) -> str:
+    table = [("shader", "profile", "code", "baseline", "now", "delta", ""),
+             *(_delta_cells(d) + (d.status,) for d in rows)]
+    widths = [max(len(r[i]) for r in table) for i in range(6)]
+    lines = [f"\nbaseline {baseline.path}:"]
+    for file, profile, code, recorded, now, change, status in table:
+        lines.append(f"  {file:<{widths[0]}}  {profile:<{widths[1]}}  {code:<{widths[2]}}  {recorded:>{widths[3]}}  "
+                     f"{now:>{widths[4]}}  {change:>{widths[5]}}  {status}".rstrip())
+    return "\n".join(lines)
+
+
+def _markdown_deltas(rows: Sequence[Delta], baseline: Baseline) -> str:
+    lines = ["", "", f"### baseline `{findings.markdown_cell(str(baseline.path))}`", "",
+             "| shader | profile | code | baseline | now | delta | status |", "|---|---|---|---|---|---|---|"]
+    for d in rows:
+        file, profile, code, recorded, now, change = _delta_cells(d)
+        lines.append(f"| `{findings.markdown_cell(file)}` | {profile} | `{code}` | {recorded} | {now} | {change} | {d.status} |")
+    return "\n".join(lines)
 
 
 # ---------------------------------------------------------------- checking a project
@@ -479,7 +510,7 @@ def cmd_budget_files(
         results += group
     if write_baseline is not None:
         return format_results(results, fmt), _write_baseline(results, Path(write_baseline), stderr)
-    return format_results(results, fmt), 0 if all(r.fits for r in results) else 1
+    return format_results(results, fmt, baseline), 0 if all(r.fits for r in results) else 1
 
 
 def _write_baseline(results: Sequence[BudgetResult], path: Path, stderr: TextIO) -> int:
