@@ -18,11 +18,14 @@ import os
 import sys
 import traceback
 from pathlib import Path
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
 from smcheck import __version__
 
 from smcheck.output import FileError, check_writable, finite_or_null, write_images, write_png
+
+if TYPE_CHECKING:  # imported lazily at run time, like every stage
+    from smcheck.config import Config
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
 SHADER_SUFFIXES = (".frag", ".fs", ".glsl")
@@ -76,7 +79,7 @@ def expand_paths(paths: Sequence[str]) -> list[Path]:
 
 
 # ---------------------------------------------------------------- configuration (parse, budget)
-def load_configuration(args: argparse.Namespace):
+def load_configuration(args: argparse.Namespace) -> Config | None:
     """The project's configuration (``--config``, ``--no-config``, else found upward from the
     working folder), its warnings printed; None when it is unusable (printed, exit 2)."""
     from smcheck.config import ConfigError, discover
@@ -90,7 +93,7 @@ def load_configuration(args: argparse.Namespace):
     return config
 
 
-def project_files(paths: Sequence[str], config) -> list[Path]:
+def project_files(paths: Sequence[str], config: Config) -> list[Path]:
     """The shader files to check: ``paths``, else the configuration's ``paths``, else the
     shipped shaders; files the configuration excludes are skipped (also when named, as
     pre-commit names them), with a note."""
@@ -109,7 +112,7 @@ def project_files(paths: Sequence[str], config) -> list[Path]:
     return kept
 
 
-def report_format(args: argparse.Namespace, config) -> str:
+def report_format(args: argparse.Namespace, config: Config) -> str:
     return args.format or config.format or "text"
 
 
@@ -142,7 +145,7 @@ def cmd_parse(args: argparse.Namespace) -> int:
     return status
 
 
-def load_and_report(path: Path, defines: dict[str, str], config):
+def load_and_report(path: Path, defines: dict[str, str], config: Config):
     """The front end on one shader file with the configuration's defines under ``defines``; the
     diagnostics no suppression ignores, printed to stderr; (result, those diagnostics, ignored)."""
     from smcheck.diagnostics import format_diagnostic
