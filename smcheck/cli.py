@@ -154,7 +154,7 @@ def load_and_report(path: Path, defines: dict[str, str], config: Config):
 
     settings = config.settings_for(path)
     result = load_shader(path, {**settings.defines, **defines})
-    found = Suppressions.collect(str(path), result.sources, settings.ignore)
+    found = Suppressions.collect(result.sources, settings.ignore)
     kept, ignored = found.split(result.sink.items)
     kept += found.warnings()
     if kept:

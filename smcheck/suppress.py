@@ -10,7 +10,7 @@ one that names an error that cannot be ignored, and one that matched nothing.
 
     >>> from smcheck.diagnostics import Diagnostic, Span
     >>> text = "// smcheck: ignore[E-budget-temps]\\nvoid main() {}\\n"
-    >>> found = Suppressions.collect("a.frag", {"a.frag": text})
+    >>> found = Suppressions.collect({"a.frag": text})
     >>> kept, ignored = found.split([Diagnostic("error", Span("a.frag", 2, 6), "too many temps", "E-budget-temps")])
     >>> kept, [(d.code, kind) for d, kind in ignored], found.warnings()
     ([], [('E-budget-temps', 'inSource')], [])
@@ -42,11 +42,12 @@ class Suppression:
     from_config: bool = False
     used: bool = False
 
-    def covers(self, diag: Diagnostic, file: str) -> bool:
+    def covers(self, diag: Diagnostic) -> bool:
+        """Whether this suppression ignores ``diag`` (one of its shader's diagnostics)."""
         if diag.code != self.code:
             return False
-        if self.whole_file:
-            return diag.span is None or diag.span.file == file
+        if self.whole_file:  # configured: the whole shader; a comment: the file it is in
+            return self.from_config or diag.span is None or diag.span.file == self.span.file
         return diag.span is not None and diag.span.file == self.span.file and diag.span.line in (
             self.span.line, self.span.line + 1)
 
@@ -55,25 +56,23 @@ class Suppression:
 class Suppressions:
     """The suppressions that apply to one shader file: its comments and configured codes."""
 
-    file: str
     items: list[Suppression] = field(default_factory=list)
 
     @classmethod
-    def collect(cls, file: str, sources: Mapping[str, str],
-                configured: Iterable[tuple[str, Span]] = ()) -> "Suppressions":
+    def collect(cls, sources: Mapping[str, str], configured: Iterable[tuple[str, Span]] = ()) -> "Suppressions":
         """The comments in every source text of the shader, plus ``configured`` (code, where the
         configuration names it) for the whole file."""
         items = [Suppression(code, span, True, from_config=True) for code, span in configured]
         for name, text in sources.items():
             items += _comments(name, text)
-        return cls(file, items)
+        return cls(items)
 
     def split(self, diagnostics: Sequence[Diagnostic]) -> tuple[list[Diagnostic], list[Ignored]]:
         """(kept, ignored); the suppressions that matched are marked used."""
         kept: list[Diagnostic] = []
         ignored: list[Ignored] = []
         for diag in diagnostics:
-            match = next((s for s in self.items if _allowed(s) and s.covers(diag, self.file)), None)
+            match = next((s for s in self.items if _allowed(s) and s.covers(diag)), None)
             if match is None:
                 kept.append(diag)
             else:

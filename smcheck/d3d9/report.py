@@ -471,7 +471,7 @@ def apply_suppressions(group: Sequence[BudgetResult], settings: FileSettings) ->
     ``suppressed`` (with their violations), and add the suppressions' own warnings once."""
     if not group:
         return
-    found = Suppressions.collect(group[0].file, group[0].sources, settings.ignore)
+    found = Suppressions.collect(group[0].sources, settings.ignore)
     for result in group:
         result.diagnostics, result.suppressed = found.split(result.diagnostics)
         ignored = _ignored_codes(result)
