@@ -1,13 +1,17 @@
-"""The budget reports of ``smcheck budget``: text and JSON, per shader and per scene.
+"""The budget reports of ``smcheck budget``: text, JSON, SARIF, GitHub and Markdown, per shader
+and per scene.
 
 The ``format_*`` functions turn :class:`~smcheck.d3d9.budget.BudgetResult` values into text and
-compute nothing: :func:`format_text` / :func:`format_json` for shader files,
-:func:`format_scene_text` / :func:`format_scene_json` for ``--scene`` (a generic and a
-specialised result per scene, side by side).  The text has a fixed width, so it never depends on
-the terminal; ``rich`` draws the tables when it is installed.
+compute nothing: :func:`format_text` / :func:`format_json` / :func:`format_markdown` for shader
+files, :func:`format_scene_text` / :func:`format_scene_json` for ``--scene`` (a generic and a
+specialised result per scene, side by side); :func:`format_results` picks one by name, and SARIF
+and GitHub annotations come from :mod:`smcheck.findings`.  The text has a fixed width, so it
+never depends on the terminal; ``rich`` draws the tables when it is installed.
 
-:func:`cmd_budget_files` and :func:`cmd_budget_scene` are the CLI's entries: they run the checks
-of :mod:`smcheck.d3d9.budget`, print the diagnostics and return the report and the exit code.
+:func:`check_files` applies a project's configuration (:mod:`smcheck.config`: profiles, defines)
+and its suppressions (:mod:`smcheck.suppress`) to the checks of :mod:`smcheck.d3d9.budget`.
+:func:`cmd_budget_files` and :func:`cmd_budget_scene` are the CLI's entries: they run the checks,
+print the diagnostics and return the report and the exit code.
 
     >>> format_value((1.0, 0.5)), format_value(True), format_value(0.05)
     ('(1, 0.5)', 'true', '0.05')
@@ -24,9 +28,14 @@ import sys
 from pathlib import Path
 from typing import Any, Mapping, Sequence, TextIO
 
+from smcheck import findings
+from smcheck.config import NO_CONFIG, Config, FileSettings
 from smcheck.d3d9 import budget, profiles
+from smcheck.d3d9.baseline import Baseline, Delta, apply_baseline, baseline_text, deltas
 from smcheck.d3d9.budget import BudgetResult, ScenePair
-from smcheck.diagnostics import SmcheckError, Span, format_diagnostic
+from smcheck.diagnostics import Diagnostic, SmcheckError, Span, format_diagnostic
+from smcheck.rules import BUDGET_PREFIX, budget_code
+from smcheck.suppress import Suppressions
 
 #: (JSON key, Counts attribute, Limits attribute, label in the text table)
 ROWS = (
@@ -41,6 +50,7 @@ ROWS = (
     ("executed_max", "executed_max", "executed_max", "executed (worst)"),
 )
 OK_MARK, BAD_MARK = "✓", "✗"
+IGNORED_MARK = "ignored"  # over the limit, but a suppression or the baseline accepts it
 
 
 def _limits(profile: str) -> profiles.Limits | None:
@@ -117,10 +127,11 @@ def _reason_text(reason: str) -> str:
 def _table_rows(result: BudgetResult) -> list[tuple[str, str, str, str]]:
     limits = _limits(result.profile)
     bad = {v.key for v in result.violations}
+    ignored = _ignored_codes(result)
     rows = []
     for key, attr, lim, label in ROWS:
         used, limit = getattr(result.counts, attr), getattr(limits, lim)
-        mark = BAD_MARK if key in bad else OK_MARK
+        mark = BAD_MARK if key in bad else IGNORED_MARK if budget_code(key) in ignored else OK_MARK
         rows.append((label, "unbounded" if used is None else str(used), "-" if limit is None else str(limit), mark))
     return rows
 
@@ -202,9 +213,15 @@ def _verdict(result: BudgetResult) -> str:
     if result.fits:
         c, limit = result.counts, _limits(result.profile).total_slots
         room = f" ({c.total}/{limit} slots)" if limit is not None else f" ({c.total} slots)"
-        return f"  {OK_MARK} fits {result.profile}{room}"
+        ignored = sorted(_ignored_codes(result))
+        accepted = f"; ignored: {', '.join(ignored)}" if ignored else ""
+        return f"  {OK_MARK} fits {result.profile}{room}{accepted}"
     reasons = "; ".join(v.message for v in result.violations) or "see the diagnostics"
     return f"  {BAD_MARK} does not fit {result.profile}: {reasons}"
+
+
+def _ignored_codes(result: BudgetResult) -> set[str]:
+    return {d.code for d, _ in result.suppressed if d.code}
 
 
 def _summary(results: Sequence[BudgetResult]) -> str:
@@ -316,6 +333,152 @@ def format_value(value: Any) -> str:
     return f"{value:g}" if isinstance(value, float) else str(value)
 
 
+# ---------------------------------------------------------------- Markdown (a pull-request comment)
+def format_markdown(results: Sequence[BudgetResult]) -> str:
+    """A table with a row per shader and profile (each count as ``used / limit``, marked ✗ over
+    the limit or "ignored" when a suppression accepts it), the summary line and the table of findings, ready to post on a pull request."""
+    header = ["shader", "profile", *(label for _, _, _, label in ROWS), "result"]
+    lines = ["## smcheck budget", "", "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for result in results:
+        cells = [f"`{findings.markdown_cell(findings.display_path(result.file))}`", result.profile,
+                 *_markdown_counts(result), findings.markdown_cell(_verdict(result).strip())]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", _summary(results), "", findings.format_markdown_findings(findings_of(results))]
+    return "\n".join(lines)
+
+
+def _markdown_counts(result: BudgetResult) -> list[str]:
+    if result.counts is None:
+        return ["-"] * len(ROWS)
+    cells = []
+    for _, used, limit, mark in _table_rows(result):
+        cell = f"{used} / {limit}" if limit != "-" else used
+        cells.append(cell if mark == OK_MARK else f"{cell} {mark}")
+    return cells
+
+
+# ---------------------------------------------------------------- findings for CI formats
+def findings_of(results: Sequence[BudgetResult]) -> list[findings.Finding]:
+    """Each result's diagnostics with its file, once (a shader checked against several profiles
+    has its front end's warnings in each result)."""
+    out = dict.fromkeys((r.file, d) for r in results for d in r.diagnostics)
+    return list(out)
+
+
+def suppressed_of(results: Sequence[BudgetResult]) -> list[tuple[str, Diagnostic, str]]:
+    out = dict.fromkeys((r.file, d, kind) for r in results for d, kind in r.suppressed)
+    return list(out)
+
+
+def format_results(results: Sequence[BudgetResult], fmt: str, baseline: Baseline | None = None) -> str:
+    """The report of ``results`` in the format ``fmt`` (one of :data:`smcheck.findings.FORMATS`);
+    text and Markdown end with the table of ``baseline``'s overruns against this run."""
+    if fmt == "json":
+        return format_json(results) + "\n"
+    if fmt == "sarif":
+        return findings.format_sarif(findings_of(results), suppressed_of(results)) + "\n"
+    if fmt == "github":
+        lines = findings.format_github(findings_of(results))
+        return lines + "\n" if lines else ""
+    rows = deltas(results, baseline) if baseline is not None else None
+    if fmt == "markdown":
+        return format_markdown(results) + (_markdown_deltas(rows, baseline) if rows else "") + "\n"
+    return format_text(results) + (_text_deltas(rows, baseline) + "\n" if rows else "") + "\n"
+
+
+def _delta_cells(delta: Delta) -> tuple[str, str, str, str, str, str]:
+    def number(n: int | None) -> str:
+        return "-" if n is None else str(n)
+
+    known = delta.now is not None and delta.recorded is not None
+    change = (f"{delta.now - delta.recorded:+d}" if delta.now != delta.recorded else "0") if known else ""
+    return (delta.file, delta.profile, delta.code, number(delta.recorded), number(delta.now), change)
+
+
+def _text_deltas(rows: Sequence[Delta], baseline: Baseline) -> str:
+    table = [("shader", "profile", "code", "baseline", "now", "delta", ""),
+             *(_delta_cells(d) + (d.status,) for d in rows)]
+    widths = [max(len(r[i]) for r in table) for i in range(6)]
+    lines = [f"\nbaseline {baseline.path}:"]
+    for file, profile, code, recorded, now, change, status in table:
+        lines.append(f"  {file:<{widths[0]}}  {profile:<{widths[1]}}  {code:<{widths[2]}}  {recorded:>{widths[3]}}  "
+                     f"{now:>{widths[4]}}  {change:>{widths[5]}}  {status}".rstrip())
+    return "\n".join(lines)
+
+
+def _markdown_deltas(rows: Sequence[Delta], baseline: Baseline) -> str:
+    lines = ["", "", f"### baseline `{findings.markdown_cell(str(baseline.path))}`", "",
+             "| shader | profile | code | baseline | now | delta | status |", "|---|---|---|---|---|---|---|"]
+    for d in rows:
+        file, profile, code, recorded, now, change = _delta_cells(d)
+        lines.append(f"| `{findings.markdown_cell(file)}` | {profile} | `{code}` | {recorded} | {now} | {change} | {d.status} |")
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------- checking a project
+def check_files(
+    paths: Sequence[str | Path],
+    profile: str | None = None,
+    defines: Mapping[str, str] | None = None,
+    config: Config = NO_CONFIG,
+) -> list[BudgetResult]:
+    """Each shader against each profile it gets, with the configuration's defines under
+    ``defines`` and its suppressions and the shader's own applied."""
+    return [result for path in paths for result in check_shader(path, profile, defines, config)]
+
+
+def check_shader(path: str | Path, profile: str | None = None, defines: Mapping[str, str] | None = None,
+                 config: Config = NO_CONFIG) -> list[BudgetResult]:
+    """One shader's results (one per profile it gets), as :func:`check_files`."""
+    settings = config.settings_for(path)
+    merged = {**settings.defines, **(defines or {})}
+    group = []
+    for name, reason in profile_plan(path, profile, settings):
+        group.append(budget.check_file(path, name, merged))
+        if reason is not None:
+            group[-1].profile_reason = reason
+    apply_suppressions(group, settings)
+    return group
+
+
+def profile_plan(path: str | Path, profile: str | None, settings: FileSettings) -> list[tuple[str | None, str | None]]:
+    """(profile, reason) for each check of ``path``: ``--profile``; else an override's profiles;
+    else the shader's own choice (comment, folder), falling back to the configuration's
+    ``profile`` before the built-in default.  None: let the pipeline choose / keep its reason."""
+    if profile is not None:
+        return [(profile, None)]
+    if settings.profiles:
+        return [(name, "configuration") for name in settings.profiles]
+    if settings.default_profiles and _own_choice(path) == "default":
+        return [(name, "configuration") for name in settings.default_profiles]
+    return [(None, None)]
+
+
+def _own_choice(path: str | Path) -> str | None:
+    """Why the pipeline would pick the shader's profile by itself (None: the file is unreadable,
+    which the check reports)."""
+    from smcheck.pipeline import select_profile
+
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return None
+    return select_profile(path, text).reason
+
+
+def apply_suppressions(group: Sequence[BudgetResult], settings: FileSettings) -> None:
+    """Move the diagnostics that a comment in the shader or the configuration ignores into
+    ``suppressed`` (with their violations), and add the suppressions' own warnings once."""
+    if not group:
+        return
+    found = Suppressions.collect(group[0].sources, settings.ignore)
+    for result in group:
+        result.diagnostics, result.suppressed = found.split(result.diagnostics)
+        ignored = _ignored_codes(result)
+        result.violations = [v for v in result.violations if budget_code(v.key) not in ignored]
+    group[0].diagnostics += found.warnings()
+
+
 # ---------------------------------------------------------------- the CLI's entries
 def cmd_budget_files(
     paths: Sequence[str | Path],
@@ -323,18 +486,48 @@ def cmd_budget_files(
     defines: Mapping[str, str] | None = None,
     fmt: str = "text",
     stderr: TextIO | None = None,
+    config: Config = NO_CONFIG,
+    baseline: Baseline | None = None,
+    write_baseline: str | Path | None = None,
 ) -> tuple[str, int]:
     """What ``smcheck budget FILE...`` prints on stdout, and its exit code (0 when every shader
     fits, else 1).  Diagnostics, located and with caret excerpts, go to ``stderr`` (default
-    ``sys.stderr``) as each shader is checked; the JSON report also carries them."""
+    ``sys.stderr``); the JSON, SARIF, GitHub and Markdown reports also carry them.
+
+    ``baseline`` holds the accepted overruns (:mod:`smcheck.d3d9.baseline`);
+    ``write_baseline`` records this run's overruns there instead of failing on them (exit 0
+    unless a shader has other errors, which leave the file as it was).
+    """
     stderr = stderr if stderr is not None else sys.stderr
-    results = []
-    for path in paths:
-        results.append(budget.check_file(path, profile, defines))
-        for diag in results[-1].diagnostics:
-            print(format_diagnostic(diag, results[-1].sources), file=stderr)
-    text = format_json(results) + "\n" if fmt == "json" else format_text(results) + "\n"
-    return text, 0 if all(r.fits for r in results) else 1
+    results: list[BudgetResult] = []
+    for path in paths:  # diagnostics appear as each shader is checked
+        group = check_shader(path, profile, defines, config)
+        if baseline is not None:
+            apply_baseline(group, baseline)
+        for result in group:
+            for diag in result.diagnostics:
+                print(format_diagnostic(diag, result.sources), file=stderr)
+        results += group
+    if write_baseline is not None:
+        return format_results(results, fmt), _write_baseline(results, Path(write_baseline), stderr)
+    return format_results(results, fmt, baseline), 0 if all(r.fits for r in results) else 1
+
+
+def _write_baseline(results: Sequence[BudgetResult], path: Path, stderr: TextIO) -> int:
+    """Record the overruns of ``results`` in ``path``: exit 0, or 1 (nothing written) when a
+    shader has errors a baseline cannot hold."""
+    from smcheck.output import replace_files, text_writer
+
+    unusable = [r.file for r in results if not r.compiled or any(
+        d.severity == "error" and not (d.code or "").startswith(BUDGET_PREFIX) for d in r.diagnostics)]
+    if unusable:
+        print(f"smcheck: error: {path} not written: {', '.join(unusable)} "
+              f"{'has' if len(unusable) == 1 else 'have'} errors that are not budget overruns", file=stderr)
+        return 1
+    replace_files([(path, text_writer(baseline_text(results, path)))])
+    overruns = sum(len(r.violations) for r in results)
+    print(f"smcheck: wrote {path}: {overruns} overrun{'s' if overruns != 1 else ''} accepted", file=stderr)
+    return 0
 
 
 def cmd_budget_scene(
@@ -353,8 +546,8 @@ def cmd_budget_scene(
     """
     stderr = stderr if stderr is not None else sys.stderr
     paths = [scene_path] if isinstance(scene_path, (str, Path)) else list(scene_path)
-    if fmt not in ("text", "json"):
-        return f"smcheck: error: unknown format {fmt!r} (text or json)\n", 2
+    if fmt not in findings.FORMATS:
+        return f"smcheck: error: unknown format {fmt!r} ({', '.join(findings.FORMATS)})\n", 2
     missing = [p for p in paths if not Path(p).exists()]
     if missing or not paths:
         return f"smcheck: error: {missing[0] if missing else '--scene'}: no such scene file\n", 2
@@ -368,5 +561,16 @@ def cmd_budget_scene(
             if diag not in printed:
                 printed.add(diag)
                 print(format_diagnostic(diag, special.sources), file=stderr)
-    text = format_scene_json(pairs) if fmt == "json" else format_scene_text(pairs)
-    return text, 0 if all(special.fits for _, special in pairs) else 1
+    return format_scene_results(pairs, fmt), 0 if all(special.fits for _, special in pairs) else 1
+
+
+def format_scene_results(pairs: Sequence[ScenePair], fmt: str) -> str:
+    """The ``--scene`` report in the format ``fmt``; SARIF, GitHub and Markdown report the findings
+    of both builds (a scene's verdict is its specialised build's)."""
+    if fmt == "json":
+        return format_scene_json(pairs)
+    if fmt in ("sarif", "github"):
+        return format_results([r for pair in pairs for r in pair], fmt)
+    if fmt == "markdown":
+        return format_markdown([special for _, special in pairs]) + "\n"
+    return format_scene_text(pairs)
