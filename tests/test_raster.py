@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 from smcheck.scene.raster import (
     ATTRIBUTE_WIDTHS, camera_basis, projection_matrix, rasterize, vertex_attributes, view_matrix, window_positions,

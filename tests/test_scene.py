@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from smcheck.diagnostics import SmcheckError
-from smcheck.scene.schema import key_positions, load_scene, near_far, parse_scene, validate_against_shader
+from smcheck.scene.schema import key_positions, load_scene, near_far, validate_against_shader
 from smcheck.shipped import shipped_dir as shipped_shader_dir
 
 SCENES = sorted((Path(__file__).parent.parent / "shaders" / "scenes").glob("*.toml"))

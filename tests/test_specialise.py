@@ -9,7 +9,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pytest
 
 from smcheck.d3d9.budget import check_scene
 from smcheck.d3d9.report import ROWS, cmd_budget_scene, format_scene_json, format_scene_text
@@ -214,7 +213,7 @@ def test_exit_code_follows_the_specialised_build(tmp_path):
     # texture slots... unless the scene switches it off.
     on = write_scene(tmp_path, ALL_ON, profile='profile = "ps_2_0"', name="on.toml")
     off = write_scene(tmp_path, ALL_OFF, profile='profile = "ps_2_0"', name="off.toml")
-    (g_on, s_on), (g_off, s_off) = check_scene(on), check_scene(off)
+    (_, s_on), (g_off, s_off) = check_scene(on), check_scene(off)
     assert not g_off.fits and s_off.fits, (g_off.violations, s_off.violations)
     assert not s_on.fits
     assert cmd_budget_scene(off, stderr=io.StringIO())[1] == 0

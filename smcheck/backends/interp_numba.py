@@ -455,16 +455,16 @@ class _Generator:
         close()
 
     def leave(self, item, lane, depth, loop_depth) -> None:
-        self.emit(depth, f"ex += 1")
+        self.emit(depth, "ex += 1")
         if isinstance(item, ir.Return):
-            self.emit(depth, f"alive = False")
+            self.emit(depth, "alive = False")
         else:
             code = 2 if isinstance(item, ir.Break) else 1
             self.emit(depth, f"st{loop_depth} = {code}")
         self.emit(depth, "break")
 
     def kill(self, inst: ir.Inst, lane, depth) -> None:
-        self.emit(depth, f"ex += 1")
+        self.emit(depth, "ex += 1")
         if not inst.args:
             cond = "True"
         else:
@@ -475,11 +475,11 @@ class _Generator:
             else:
                 cond = f"{a(0)} != _zero"
         self.emit(depth, f"if {cond}:")
-        self.emit(depth + 1, f"disc = True; alive = False")
+        self.emit(depth + 1, "disc = True; alive = False")
         self.emit(depth + 1, "break")
 
     def if_(self, item: ir.If, lane, depth, loop_depth) -> None:
-        self.emit(depth, f"ex += 1")
+        self.emit(depth, "ex += 1")
         cond = self.src(item.cond, lane)(0)
         self.emit(depth, f"if {cond} != _zero:")
         mark = len(self.lines)
@@ -501,7 +501,7 @@ class _Generator:
         self.emit(depth, f"{trips} = 0")
         self.emit(depth, "while True:")
         self.emit(depth + 1, f"if {trips} == {lim.max_loop_iterations}:")
-        self.emit(depth + 2, f"lim |= 1")
+        self.emit(depth + 2, "lim |= 1")
         self.emit(depth + 2, "break")
         self.emit(depth + 1, f"{trips} += 1; ex += 1")
         for part in (item.body, item.continuing):
@@ -516,9 +516,9 @@ class _Generator:
             self.emit(depth + 1, f"if not alive or {st} == 2:")
             self.emit(depth + 2, "break")
         self.emit(depth + 1, f"if ex > {lim.max_executed}:")
-        self.emit(depth + 2, f"lim |= 2; alive = False")
+        self.emit(depth + 2, "lim |= 2; alive = False")
         self.emit(depth + 2, "break")
-        self.emit(depth, f"if not alive:")
+        self.emit(depth, "if not alive:")
         self.emit(depth + 1, "break")
 
     # ------------------------------------------------------------ instructions
@@ -566,7 +566,7 @@ class _Generator:
                 self.emit(depth, f"{self.var(inst.result.id, c, lane)} = U[{row[0] + base}, {c}]")
             return
         index = self.src(inst.args[0], lane)(0)
-        i = f"ui"
+        i = "ui"
         self.emit(depth, f"{i} = np.int64(min(max(np.rint({index}) + {base}, 0), {row[1] - 1}))")
         for c in range(inst.result.width):
             self.emit(depth, f"{self.var(inst.result.id, c, lane)} = U[{row[0]} + {i}, {c}]")
@@ -614,13 +614,13 @@ class _Generator:
         tex = self.samplers[name]
         k = self.tex_index[name]
         coord = self.src(inst.args[0], lane)
-        s, t = f"cs", f"ct"
+        s, t = "cs", "ct"
         if op == "texldp":
             w = coord(inst.args[0].width - 1)
             self.emit(depth, f"{s} = {coord(0)} / {w}; {t} = {coord(1)} / {w}")
         else:
             self.emit(depth, f"{s} = {coord(0)}; {t} = {coord(1)}")
-        lam = f"lam"
+        lam = "lam"
         if not tex.mipmapped:
             self.emit(depth, f"{lam} = _zero")
         elif op == "texldl":
@@ -658,7 +658,7 @@ class _Generator:
         args = (", ".join(f"T{k}_{j}" for j in range(8)) + f", {_WRAP_CODE[tex.wrap]}, {tex.filter == 'nearest'}, {tex.mipmapped}, "
                 f"{tex.max_level}")
         self.emit(depth, f"{', '.join(out)} = _sample2d({args}, {s}, {t}, {lam})")
-        self.emit(depth, f"tx += 1")
+        self.emit(depth, "tx += 1")
         return out
 
     def alu(self, inst: ir.Inst, lane: int, depth: int) -> list[str]:

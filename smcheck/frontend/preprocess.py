@@ -1053,7 +1053,6 @@ class _ExprParser:
     def _next(self, what: str) -> _Tok:
         tok = self._peek()
         if tok is None:
-            last = self.tokens[-1] if self.tokens else None
             raise _ExprError(None, f"expected {what} at end of {self.what} expression")
         self.pos += 1
         return tok

@@ -13,7 +13,7 @@ from __future__ import annotations
 from smcheck.ir import nodes as ir
 from smcheck.ir.nodes import Inst, Src, Value
 from smcheck.ir.passes.fold import evaluate_const
-from smcheck.ir.passes.util import PassContext, blocks, compose, const_values, negate, use_counts, widen
+from smcheck.ir.passes.util import PassContext, blocks, compose, const_values, use_counts, widen
 
 NAME = "madfuse"
 

@@ -22,7 +22,6 @@ step is 0 once a scene fixes ``bumpScale = 0``)::
 
 from __future__ import annotations
 
-from dataclasses import replace
 
 from smcheck.ir import nodes as ir
 from smcheck.ir.nodes import Block, Break, Continue, Const, If, Inst, Local, Loop, Return, Src, Value

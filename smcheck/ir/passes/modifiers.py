@@ -17,7 +17,7 @@ from smcheck.ir import nodes as ir
 from smcheck.ir.nodes import Inst, Src, Value
 from smcheck.ir.ops import OPS
 from smcheck.ir.passes import dce
-from smcheck.ir.passes.util import PassContext, blocks, compose, definitions, is_const, substitute, use_counts
+from smcheck.ir.passes.util import PassContext, blocks, definitions, is_const, substitute, use_counts
 
 NAME = "modifiers"
 

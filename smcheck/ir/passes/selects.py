@@ -16,7 +16,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from smcheck.ir import nodes as ir
-from smcheck.ir.nodes import Block, If, Inst, Loop, Src, Value
+from smcheck.ir.nodes import Block, If, Inst, Src, Value
 from smcheck.ir.ops import COMPARE_OPS
 from smcheck.ir.passes.ranges import nonnegative
 from smcheck.ir.passes.util import (PassContext, const_src, const_values, definitions, is_const, negate, new_inst, substitute,

@@ -22,7 +22,7 @@ ps_3_0 only: ps_2_0 reads sources only through .xyzw, .yzxw, .zxyw, .wzyx or a r
 from __future__ import annotations
 
 from smcheck.ir import nodes as ir
-from smcheck.ir.nodes import Block, If, Inst, Loop, Src, Value
+from smcheck.ir.nodes import Block, If, Inst, Src, Value
 from smcheck.ir.ops import OPS
 from smcheck.ir.passes.util import PassContext, blocks, const_src, const_values, new_inst, substitute, widen
 
