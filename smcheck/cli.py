@@ -185,8 +185,11 @@ def cmd_budget(args: argparse.Namespace) -> int:
         configured = config.baseline_path() if not args.write_baseline else None
         baseline = read_baseline_or_none(configured, f"baseline (from {config.shown})")
     files = project_files(args.paths, config)
-    text, code = report.cmd_budget_files(files, args.profile, defines, fmt, config=config, baseline=baseline,
-                                         write_baseline=args.write_baseline)
+    from smcheck.cache import turned_off
+
+    with turned_off(args.no_cache):
+        text, code = report.cmd_budget_files(files, args.profile, defines, fmt, config=config, baseline=baseline,
+                                             write_baseline=args.write_baseline)
     sys.stdout.write(text)
     return code
 
@@ -596,6 +599,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.add_argument("--scene", metavar="SCENE", help="also count the shader specialised on the scene's uniforms")
     _ci_arguments(p)
+    p.add_argument("--no-cache", action="store_true",
+                   help="compile every shader again instead of reusing unchanged results (also SMCHECK_NO_CACHE=1)")
     known = p.add_mutually_exclusive_group()
     known.add_argument("--baseline", metavar="JSON",
                        help="accept the overruns recorded in this file while their counts do not grow "

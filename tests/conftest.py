@@ -10,12 +10,17 @@
 from __future__ import annotations
 
 import difflib
+import os
 from pathlib import Path
 from typing import Callable
 
 import pytest
 
 GOLDEN_DIR = Path(__file__).parent / "golden"
+
+# No test writes smcheck's result cache into the user's home (subprocesses inherit this);
+# tests/test_cache.py turns it on in a temporary folder.
+os.environ["SMCHECK_NO_CACHE"] = "1"
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

@@ -21,14 +21,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Mapping
+from typing import TYPE_CHECKING, Mapping
 
 from smcheck.d3d9 import profiles
 from smcheck.d3d9.cost import Counts, Violation, fits
 from smcheck.diagnostics import Diagnostic, SmcheckError, Span
-from smcheck.pipeline import Compiled, CompileError, compile_shader
 from smcheck.rules import budget_code
 from smcheck.shipped import display_path
+
+if TYPE_CHECKING:  # the pipeline is imported when a shader is compiled: a cached result needs none of it
+    from smcheck.pipeline import Compiled, CompileError
 
 
 @dataclass
@@ -69,12 +71,26 @@ ScenePair = tuple[BudgetResult, BudgetResult]
 def check_file(
     path: str | Path, profile: str | None = None, defines: Mapping[str, str] | None = None
 ) -> BudgetResult:
-    """Compile and count one shader file against its profile."""
+    """Compile and count one shader file against its profile (from the result cache,
+    :mod:`smcheck.cache`, when the file and the tool are unchanged)."""
+    from smcheck.cache import memoised
+
+    options = (profile, sorted((defines or {}).items()))
+    return memoised("budget", path, options, lambda: _compile_and_count(path, profile, defines),
+                    depends_on=lambda result: [str(path), *result.sources])
+
+
+def _compile_and_count(path: str | Path, profile: str | None, defines: Mapping[str, str] | None) -> BudgetResult:
+    from smcheck.pipeline import CompileError, compile_shader
+
     try:
         compiled = compile_shader(path, profile, defines=defines)
     except CompileError as exc:
         return uncounted(display_path(path), exc)
-    return check_compiled(compiled, display_path(path))
+    result = check_compiled(compiled, display_path(path))
+    if result.counts is not None:  # keyed by id() of instructions, which a cached copy would not keep
+        result.counts.vec_copies = {}
+    return result
 
 
 def check_compiled(compiled: Compiled, file: str | None = None, *, with_scene: bool = False, **scene_fields) -> BudgetResult:
@@ -158,6 +174,8 @@ def check_scene(
 def _scene_build(scene, shown: str, scene_text: dict[str, str], **options) -> tuple[BudgetResult, Compiled | None]:
     """One build of a scene's shader, counted: the generic build reports no scene check (its
     values are not compiled in), the specialised one does."""
+    from smcheck.pipeline import CompileError, compile_shader
+
     specialised = options.get("constants") is not None
     fields = {"scene": str(scene.path)}
     try:
