@@ -142,17 +142,22 @@ def _load(entry: Path) -> Any | None:
 
 
 def _store(entry: Path, data: dict) -> None:
-    """Write ``data`` under a temporary name and rename it, so a reader never sees half an
-    entry; any failure (read-only folder, full disk, unpicklable value) is ignored."""
+    """Store ``data``; any failure (read-only folder, full disk, unpicklable value) is ignored."""
     try:
-        entry.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=entry.parent, prefix=".tmp-")
-        try:
-            with os.fdopen(fd, "wb") as f:
-                pickle.dump(data, f, protocol=pickle.HIGHEST_PROTOCOL)
-            os.replace(tmp, entry)
-        except BaseException:
-            os.unlink(tmp)
-            raise
+        write_atomically(entry, pickle.dumps(data, protocol=pickle.HIGHEST_PROTOCOL))
     except Exception:
         pass
+
+
+def write_atomically(path: Path, data: bytes) -> None:
+    """Write ``data`` under a temporary name in ``path``'s folder and rename it, so a reader
+    (another process too) never sees half a file.  Raises OSError."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise

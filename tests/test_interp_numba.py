@@ -188,3 +188,35 @@ def test_each_op_matches_numpy_bit_for_bit(batch):
         if lanes.size:
             failures.append(describe(case, lanes, inputs, want.colors["color0"], got.colors["color0"]))
     assert not failures, f"{len(failures)} of {len(cases)} cases differ:\n" + "\n".join(failures)
+
+
+# ================================================================ kernels cached on disk
+def test_a_kernel_cached_on_disk_matches_numpy_and_survives_a_broken_file(tmp_path, monkeypatch):
+    """With the cache on, the kernel is a module in the cache folder that numba caches beside it
+    (so the next process loads it instead of compiling); a broken module file is compiled in
+    memory instead.  Every way gives numpy's bits."""
+    pytest.importorskip("numba", reason="the numba backend is optional: pip install 'smcheck[fast]'")
+    monkeypatch.setenv("SMCHECK_CACHE_DIR", str(tmp_path))
+    monkeypatch.delenv("SMCHECK_NO_CACHE", raising=False)
+    monkeypatch.setattr(interp_numba, "_KERNELS", {})
+    program, cases = case_program([Case("add", (4, 4), False, "plain"), Case("rsq", (1,), True, "negated")])
+    n = len(cases) * LANES_PER_CASE
+    inputs = operand_values(n, np.random.default_rng(7))
+    inputs["case"] = (np.arange(n) // LANES_PER_CASE).astype(np.float32)
+
+    def colors(backend):
+        with np.errstate(all="ignore"):
+            result = interp.run(program, inputs, {}, {}, quad_layout=False, backend=backend)
+        assert result.backend == backend, result.fallback_reason
+        return result.colors["color0"]
+
+    want = colors("numpy")
+    assert not disagreeing_lanes(want, colors("numba")).any()
+    modules = list((tmp_path / "numba").glob("smcheck_kernel_*.py"))
+    assert len(modules) == 1
+    assert list((tmp_path / "numba" / "__pycache__").glob("*.nbi")), "numba wrote no cache index"
+    interp_numba._KERNELS.clear()  # as in a new process: import the module, load numba's cache
+    assert not disagreeing_lanes(want, colors("numba")).any()
+    modules[0].write_text("this is not python")
+    interp_numba._KERNELS.clear()
+    assert not disagreeing_lanes(want, colors("numba")).any()
