@@ -114,7 +114,7 @@ def memoised(kind: str, path: str | os.PathLike, options: Any, compute: Callable
         return compute()
     key = _key(kind, os.fspath(path), options, content)
     entry = cache_dir() / f"{kind}-{LAYOUT}" / key[:2] / f"{key}.pickle"
-    found = _load(entry)
+    found = _load(entry, {os.fspath(path): content})
     if found is not None:
         return found
     value = compute()
@@ -129,12 +129,13 @@ def _key(kind: str, path: str, options: Any, content: str) -> str:
     return hashlib.sha256("\0".join(parts).encode()).hexdigest()
 
 
-def _load(entry: Path) -> Any | None:
-    """The entry's value when it is readable and its files are unchanged, else None."""
+def _load(entry: Path, known: dict[str, str]) -> Any | None:
+    """The entry's value when it is readable and its files are unchanged (``known``: hashes
+    already taken), else None."""
     try:
         with open(entry, "rb") as f:
             data = pickle.load(f)
-        if all(file_hash(name) == digest for name, digest in data["deps"].items()):
+        if all((known.get(name) or file_hash(name)) == digest for name, digest in data["deps"].items()):
             return data["value"]
     except Exception:  # missing, truncated, corrupt or from an incompatible layout: a miss
         pass
