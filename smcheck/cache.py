@@ -1,5 +1,6 @@
-"""The on-disk result cache of ``smcheck budget``: a shader that has not changed is not compiled
-again.
+"""The on-disk cache: ``smcheck budget`` does not compile a shader that has not changed again,
+and the numba backend keeps its generated kernels here (``numba/``, see
+:mod:`smcheck.backends.interp_numba`).
 
 :func:`memoised` keys a result by everything that can change it: the content hash of the
 shader file, its path as given and the working folder (reports name files relative to it, a

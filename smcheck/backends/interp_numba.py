@@ -4,7 +4,9 @@
 lane arrays (the numpy backend), this module writes one Python function per program in which
 every IR Value component is a float32 scalar variable and every ``If`` / ``Loop`` is a Python
 ``if`` / ``while``, and lets numba compile it to machine code that runs one 2x2 quad per
-iteration of a ``prange`` loop (both cores).  The speed baseline measured such a kernel at about
+iteration of a ``prange`` loop (both cores).  The generated source is kept as a module in the
+user's cache folder (:mod:`smcheck.cache`), compiled with numba's ``cache=True``, so a later
+process loads the machine code instead of compiling again.  The speed baseline measured such a kernel at about
 llvmpipe's speed, where the best hand-written numpy is 5-7x slower.
 
 Semantics are the numpy backend's, lane by lane:
