@@ -2,8 +2,9 @@
 
 Both sides are measured in the same run, on the same files, as fresh processes:
 
-- smcheck: ONE process, ``.venv/bin/smcheck parse -q tests/corpus/valid`` (preprocess, parse and
-  type-check every file), wall time of the whole process;
+- smcheck: ONE process, ``.venv/bin/smcheck parse -q --no-cache tests/corpus/valid`` (preprocess,
+  parse and type-check every file), wall time of the whole process; and the same with a warm
+  result cache (smcheck/cache.py, in a temporary folder filled by one run before);
 - glslang: ``glslangValidator FILE`` once per file (it takes one shader per stage), wall time of
   the whole loop.
 
@@ -60,6 +61,13 @@ def wall_time(commands: list[list[str]], env: dict | None = None) -> tuple[float
 
 
 def smcheck_once(env: dict | None = None) -> tuple[float, list[int]]:
+    """Cold: ``--no-cache``, every shader checked again."""
+    return wall_time([[str(SMCHECK), "parse", "-q", "--no-cache", str(CORPUS)]], env)
+
+
+def smcheck_warm(cache: str) -> tuple[float, list[int]]:
+    """With the result cache (smcheck/cache.py) in ``cache``, filled by an earlier run."""
+    env = {**os.environ, "SMCHECK_CACHE_DIR": cache, "SMCHECK_NO_CACHE": "0"}
     return wall_time([[str(SMCHECK), "parse", "-q", str(CORPUS)]], env)
 
 
@@ -117,10 +125,13 @@ def main() -> int:
         return 1
 
     smcheck_once()  # let lark write its grammar cache once, so "warm" rows are comparable
-    results = [measure("smcheck parse -q, 1 process", smcheck_once, args.runs)]
+    results = [measure("smcheck parse -q --no-cache, 1 process", smcheck_once, args.runs)]
     if glslang:
         results.append(measure(f"glslangValidator, {len(files)} processes", lambda: glslang_once(glslang, files), args.runs))
-    results.append(measure("smcheck parse -q, no lark cache on disk", smcheck_without_grammar_cache, args.runs))
+    results.append(measure("smcheck parse -q --no-cache, no lark cache on disk", smcheck_without_grammar_cache, args.runs))
+    with tempfile.TemporaryDirectory() as cache:
+        smcheck_warm(cache)
+        results.append(measure("smcheck parse -q, warm result cache", lambda: smcheck_warm(cache), args.runs))
 
     print(f"{len(files)} shaders in {CORPUS.relative_to(ROOT)}, {args.runs} runs each, wall ms median (min-max)\n")
     print("| command | total ms | ms per file |")
@@ -130,7 +141,8 @@ def main() -> int:
     smcheck_ms = results[0]["median"]
     if glslang:
         glslang_ms = results[1]["median"]
-        print(f"\nratio smcheck / glslangValidator (medians): {smcheck_ms / glslang_ms:.2f}")
+        print(f"\nratio smcheck / glslangValidator (medians): cold {smcheck_ms / glslang_ms:.2f}, "
+              f"warm {results[-1]['median'] / glslang_ms:.2f}")
         rejected = sum(code != 0 for code in results[1]["codes"])
         print(f"glslangValidator rejected {rejected} of {len(files)} files")
     else:

@@ -72,10 +72,11 @@ def cache_dir() -> Path:
 
 @functools.cache
 def tool_fingerprint() -> str:
-    """A hash of the code and data that compute results: the name, size and modification time
-    of every source and data file of the package (as Python checks its own bytecode against
-    a source file; an edit in a source checkout counts), the Python and lark versions."""
-    digest = hashlib.sha256(f"{LAYOUT} {sys.version} {_lark_version()}".encode())
+    """A hash of the code and data that compute results: the package's folder (reports name
+    shipped shaders after it), the name, size and modification time of every source and data
+    file in it (as Python checks its own bytecode against a source file; an edit in a source
+    checkout counts), the Python and lark versions."""
+    digest = hashlib.sha256(f"{LAYOUT} {sys.version} {_lark_version()} {PACKAGE}".encode())
     for folder, subfolders, files in os.walk(PACKAGE):
         subfolders[:] = sorted(d for d in subfolders if d not in ("__pycache__", "shaders"))
         for name in sorted(files):

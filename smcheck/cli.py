@@ -17,6 +17,7 @@ import argparse
 import os
 import sys
 import traceback
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Sequence
 
@@ -116,8 +117,14 @@ def report_format(args: argparse.Namespace, config: Config) -> str:
 
 # ---------------------------------------------------------------- parse
 def cmd_parse(args: argparse.Namespace) -> int:
+    from smcheck.cache import turned_off
+
+    with turned_off(args.no_cache):
+        return parse_files(args)
+
+
+def parse_files(args: argparse.Namespace) -> int:
     from smcheck.findings import format_parse_report
-    from smcheck.frontend.glsl_ast import dump
 
     config = load_configuration(args)
     if config is None:
@@ -128,32 +135,64 @@ def cmd_parse(args: argparse.Namespace) -> int:
     defines = parse_defines(args.define)
     status, checked = EXIT_OK, []
     for path in project_files(args.files, config):
-        result, kept, ignored = load_and_report(path, defines, config)
+        result, kept, ignored = load_and_report(path, defines, config, with_ast=args.dump == "ast")
         checked.append((str(path), result.ok, kept, ignored))
         if not result.ok:
             status = EXIT_FAIL
             continue
         if args.dump == "ast":
+            from smcheck.frontend.glsl_ast import dump
+
             print(f"// {path}")
             print(dump(result.unit, types=args.types))
         elif not args.quiet and fmt == "text":
-            print(f"{path}: ok (GLSL {result.unit.version}{' es' if result.unit.es else ''})")
+            print(f"{path}: ok (GLSL {result.version}{' es' if result.es else ''})")
     if fmt != "text":
         sys.stdout.write(format_parse_report(checked, fmt))
     return status
 
 
-def load_and_report(path: Path, defines: dict[str, str], config: Config):
+@dataclass
+class FrontEnd:
+    """What ``smcheck parse`` reports of one shader; ``unit`` (the AST) only when asked for, so
+    that the rest can come from the result cache."""
+
+    ok: bool
+    sources: dict[str, str]
+    diagnostics: list
+    version: int | None
+    es: bool
+    unit: object = None
+
+
+def front_end(path: Path, defines: dict[str, str], with_ast: bool) -> FrontEnd:
+    """The front end on ``path``; without ``with_ast``, from the result cache when unchanged."""
+    def compute() -> FrontEnd:
+        from smcheck.frontend.load import load_shader
+
+        result = load_shader(path, defines)
+        unit = result.unit
+        return FrontEnd(result.ok, result.sources, list(result.sink.items), unit and unit.version,
+                        bool(unit and unit.es), unit if with_ast else None)
+
+    if with_ast:
+        return compute()
+    from smcheck.cache import memoised
+
+    return memoised("parse", path, sorted(defines.items()), compute,
+                    depends_on=lambda found: [str(path), *found.sources])
+
+
+def load_and_report(path: Path, defines: dict[str, str], config: Config, with_ast: bool = False):
     """The front end on one shader file with the configuration's defines under ``defines``; the
     diagnostics no suppression ignores, printed to stderr; (result, those diagnostics, ignored)."""
     from smcheck.diagnostics import format_diagnostic
-    from smcheck.frontend.load import load_shader
     from smcheck.suppress import Suppressions
 
     settings = config.settings_for(path)
-    result = load_shader(path, {**settings.defines, **defines})
+    result = front_end(path, {**settings.defines, **defines}, with_ast)
     found = Suppressions.collect(result.sources, settings.ignore)
-    kept, ignored = found.split(result.sink.items)
+    kept, ignored = found.split(result.diagnostics)
     kept += found.warnings()
     if kept:
         print("\n".join(format_diagnostic(d, result.sources) for d in kept), file=sys.stderr)
@@ -588,6 +627,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--dump", choices=["ast"], help="print the AST")
     p.add_argument("--types", action="store_true", help="with --dump ast: show the checker's types")
     p.add_argument("-q", "--quiet", action="store_true", help="print nothing for shaders that are fine")
+    p.add_argument("--no-cache", action="store_true",
+                   help="check every shader again instead of reusing unchanged results (also SMCHECK_NO_CACHE=1)")
     _ci_arguments(p)
     p.set_defaults(func=cmd_parse)
 

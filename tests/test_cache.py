@@ -133,3 +133,24 @@ def test_a_warm_run_loads_no_front_end(cache_dir, shader):
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True,
                          env={**os.environ, "SMCHECK_CACHE_DIR": str(cache_dir)})
     assert out.stdout.strip() == "[]"
+
+
+def parse(*args: str) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main(["parse", "--no-config", *args])
+    return code, out.getvalue(), err.getvalue()
+
+
+def test_parse_results_are_cached_too_but_not_the_ast(cache_dir, shader, tmp_path):
+    bad = tmp_path / "bad.frag"
+    bad.write_text("void main() { gl_FragColor = vec4(1.0) }\n")
+    cold = [parse("--no-cache", str(shader)), parse("--no-cache", str(bad)),
+            parse("--no-cache", "--format", "json", str(shader), str(bad))]
+    assert entries(cache_dir) == []
+    for _ in range(2):
+        assert [parse(str(shader)), parse(str(bad)), parse("--format", "json", str(shader), str(bad))] == cold
+    assert len(entries(cache_dir)) == 2
+    assert cold[0][1].startswith(f"{shader}: ok (GLSL 110)") and cold[1][0] == 1 and f"{bad}:1:" in cold[1][2]
+    assert parse("--dump", "ast", str(shader)) == parse("--no-cache", "--dump", "ast", str(shader))
+    assert len(entries(cache_dir)) == 2
