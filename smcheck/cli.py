@@ -268,8 +268,11 @@ def check_scene_against_shader(scene, defines) -> None:
     print_warnings(problems)
 
 
-def image_from_spec(spec: str, defines: dict[str, str]):
-    """``run:SCENE[@SHADER]``, ``render:SCENE[@SHADER]`` or a ``.npy`` path -> float32 (H, W, 4)."""
+def image_from_spec(spec: str, defines: dict[str, str], ignore_budget: bool = False, ignored: list | None = None):
+    """``run:SCENE[@SHADER]``, ``render:SCENE[@SHADER]`` or a ``.npy`` path -> float32 (H, W, 4).
+
+    A ``run:`` program that does not fit its profile is an error unless ``ignore_budget``; then
+    ``{"image": spec, "profile": ..., "errors": [...]}`` is appended to ``ignored``."""
     kind, sep, rest = spec.partition(":")
     if sep and kind in ("run", "render"):
         scene_path, _, shader = rest.partition("@")
@@ -284,8 +287,11 @@ def image_from_spec(spec: str, defines: dict[str, str]):
             return render(scene, defines, shader or None).color
         from smcheck.scene.run import run_scene
 
-        result = run_scene(scene, shader_override=shader or None, defines=defines)
+        result = run_scene(scene, shader_override=shader or None, defines=defines,
+                           budget="report" if ignore_budget else "enforce")
         print_warnings(result.warnings)
+        if not result.fits and ignored is not None:
+            ignored.append({"image": spec, "profile": result.profile, "errors": result.budget_errors})
         return result.color
     return load_npy(spec)
 
@@ -365,9 +371,12 @@ def cmd_run(args: argparse.Namespace) -> int:
     outputs = planned_outputs(args, ("output", "npy", "heatmap"))
     scene = load_scene_or_fail(args.scene)
     result = runscene.run_scene(scene, profile=args.profile, precision=args.precision,
-                                defines=parse_defines(args.define), specialise=args.specialise)
+                                defines=parse_defines(args.define), specialise=args.specialise,
+                                budget="report" if args.ignore_budget else "enforce")
     print_warnings(result.warnings)
     write_images(outputs, result.color, heat=(result.executed, result.texture_reads))
+    if not result.fits:
+        print(ignored_budget_line(args.scene, result.profile, result.budget_errors))
     print(f"{args.scene}: ran {scene.shader_path.name} as {result.profile} ({result.profile_reason}), "
           f"{result.precision}{', specialised' if result.specialised else ''}, {scene.width}x{scene.height}, {int(result.covered.sum())} pixels in "
           f"{result.seconds * 1e3:.0f} ms; executed per pixel mean {nanmean(result.executed):.1f}, "
@@ -376,6 +385,11 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"{args.scene}: warning: {result.limited_pixels} pixels hit the {result.profile} loop or "
               f"executed-instruction limit", file=sys.stderr)
     return EXIT_OK
+
+
+def ignored_budget_line(image: str, profile: str, errors: Sequence[str]) -> str:
+    """The first line of a run that did not fit its profile (``--ignore-budget``)."""
+    return f"{image}: warning: does not fit {profile}, ran anyway (--ignore-budget): {'; '.join(errors)}"
 
 
 def cmd_render(args: argparse.Namespace) -> int:
@@ -399,8 +413,9 @@ def cmd_compare(args: argparse.Namespace) -> int:
     outputs = planned_outputs(args, ("diff",))
     if args.tolerance is not None and not args.tolerance >= 0:
         raise UsageError(f"--tolerance {args.tolerance}: expected a number >= 0")
-    a = image_from_spec(args.a, parse_defines(args.define))
-    b = image_from_spec(args.b, parse_defines(args.define))
+    ignored: list[dict] = []
+    a = image_from_spec(args.a, parse_defines(args.define), args.ignore_budget, ignored)
+    b = image_from_spec(args.b, parse_defines(args.define), args.ignore_budget, ignored)
     if a.shape[:2] != b.shape[:2]:
         raise FileError(f"image sizes differ: {args.a} is {a.shape[1]}x{a.shape[0]}, "
                        f"{args.b} is {b.shape[1]}x{b.shape[0]}")
@@ -410,8 +425,11 @@ def cmd_compare(args: argparse.Namespace) -> int:
     if args.format == "json":
         data = result.to_json()
         data = {k: data[k] for k in ("pixels", "max_abs", "rmse", "psnr_db", "frac_over_1_255", "coverage_mismatch", "worst")}
+        data["ignored_budget"] = ignored  # run: programs that do not fit their profile (--ignore-budget)
         print(json.dumps(finite_or_null(data), indent=2, allow_nan=False))
     else:
+        for item in ignored:
+            print(ignored_budget_line(item["image"], item["profile"], item["errors"]))
         print(comparison_text(args.a, args.b, result))
     if args.tolerance is not None and result.max_abs > args.tolerance:
         print(f"smcheck: max_abs {result.max_abs:.6g} exceeds --tolerance {args.tolerance:g}", file=sys.stderr)
@@ -536,6 +554,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="run the program specialised on the scene's uniforms (as budget --scene counts it); "
                         "it draws the same pixels")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
+    p.add_argument("--ignore-budget", action="store_true",
+                   help="run a program that does not fit its profile (an error otherwise); the output says so")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("render", help="render a scene with OpenGL (moderngl, headless EGL)")
@@ -555,6 +575,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--diff", metavar="PNG", help="write |A - B| x16 as PNG (magenta: coverage differs)")
     p.add_argument("--tolerance", type=float, metavar="X", help="exit 1 when max_abs > X")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro for both sides")
+    p.add_argument("--ignore-budget", action="store_true",
+                   help="let run: images come from programs that do not fit their profile (an error otherwise); "
+                        "the output and the JSON say which")
     p.set_defaults(func=cmd_compare)
 
     p = sub.add_parser("demo", help="Figure 1: normal, parallax, steep parallax (ps30) and its ps_2_0 fallback")

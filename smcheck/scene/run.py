@@ -11,6 +11,10 @@
    ``specialise=True`` the scene's uniforms become constants first
    (``scene_budget.scene_constants``), the program ``smcheck budget --scene`` counts in its
    "specialised" column, so folding and DCE drop what the scene cannot reach;
+   With ``budget="enforce"`` (``smcheck run``, compare's ``run:``) a program that does not fit
+   its profile stops here with the budget's located diagnostics; ``budget="report"``
+   (``--ignore-budget``) runs it anyway and records why in :attr:`SceneRun.budget_errors`;
+   the default ``"skip"`` does not count (the research callers run any profile);
 2. the scene checked against the shader's declared uniforms, varyings and samplers
    (``scene.validate_against_shader``, done by the driver): errors stop the run as located
    diagnostics, warnings are kept in :attr:`SceneRun.warnings`;
@@ -78,6 +82,8 @@ class SceneRun:
     textures_built: dict[str, int] = field(default_factory=dict)  # sampler -> mip levels built for it
     lanes_run: int = 0  # lanes handed to the interpreter (covered pixels plus quad helpers)
     timings: dict[str, float] = field(default_factory=dict)  # seconds: compile, raster, textures, interpret
+    fits: bool | None = None  # the program fits its profile; None when the budget was not checked
+    budget_errors: list[str] = field(default_factory=list)  # why it does not fit (budget="report")
 
     @property
     def limited_pixels(self) -> int:
@@ -252,13 +258,14 @@ def program_inputs(program: ir.Program, scene: Scene, lanes) -> dict[str, np.nda
 def run_scene(scene: Scene, *, profile: str | None = None, precision: str | None = None,
               shader_override: str | Path | None = None, defines: Mapping[str, str] | None = None,
               specialise: bool = False, skip: SceneSkip | None = None,
-              backend: str | None = None) -> SceneRun:
+              backend: str | None = None, budget: str = "skip") -> SceneRun:
     """Run ``scene``'s shader in the interpreter; see the module docstring for the steps.
 
     ``specialise=False`` (the default) runs the generic program, the one ``smcheck budget``
     counts; ``specialise=True`` the scene-specialised one (``smcheck budget --scene``'s second
     column).  ``skip`` switches savings off for measurement (:class:`SceneSkip`).  ``backend``
     is the interpreter's ('numpy' or 'numba'; None: ``$SMCHECK_BACKEND``, else numpy).
+    ``budget`` is "skip", "enforce" or "report" (module docstring, step 1).
     """
     from smcheck.backends import interp
     from smcheck.scene.raster import rasterize
@@ -270,6 +277,7 @@ def run_scene(scene: Scene, *, profile: str | None = None, precision: str | None
         scene = replace(scene, shader_path=Path(shader_override))
     compiled = compile_for_scene(scene, profile=profile, defines=defines, specialise=specialise, precision=precision)
     program, mode = compiled.program, compiled.precision
+    budget_errors = check_budget(compiled, budget)
     clock.lap("compile")
     lanes = rasterize(scene) if skip.uncovered else rasterize_every_quad(scene)
     clock.lap("raster")
@@ -289,7 +297,29 @@ def run_scene(scene: Scene, *, profile: str | None = None, precision: str | None
     run.textures_built = {n: _levels_built(t) for n, t in samplers.items()}
     run.lanes_run = lanes.count
     run.timings = clock.laps
+    if budget != "skip":
+        run.fits, run.budget_errors = not budget_errors, [d.message for d in budget_errors]
     return run
+
+
+BUDGET_MODES = ("skip", "enforce", "report")
+
+
+def check_budget(compiled: Compiled, budget: str) -> list[Diagnostic]:
+    """The budget's errors for ``compiled`` ([] when it fits or ``budget`` is "skip"); with
+    "enforce" a program that does not fit raises them, followed by how to run it anyway."""
+    if budget not in BUDGET_MODES:
+        raise ValueError(f"budget={budget!r}: expected one of {', '.join(BUDGET_MODES)}")
+    if budget == "skip":
+        return []
+    from smcheck.d3d9.budget import check_compiled
+
+    errors = [d for d in check_compiled(compiled).diagnostics if d.severity == "error"]
+    if errors and budget == "enforce":
+        advice = Diagnostic("error", None, f"{Path(compiled.filename).name} does not fit {compiled.profile.name}, "
+                                           "so it cannot run there; --ignore-budget runs it anyway", code="E-budget-run")
+        raise SmcheckError([*errors, advice])
+    return errors
 
 
 class _Clock:
