@@ -449,6 +449,36 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+# ---------------------------------------------------------------- fallback
+def cmd_fallback(args: argparse.Namespace) -> int:
+    import json
+
+    from smcheck import fallback
+    from smcheck.output import replace_files, text_writer
+
+    outputs = {name: Path(value) for name, value in (("output", args.output), ("asm", args.asm)) if value is not None}
+    for name, path in outputs.items():
+        if not str(path):
+            raise UsageError(f"--{name}: expected a file name, got an empty string")
+        check_writable(path, str(path))
+    shader = expand_paths([args.shader])[0]
+    scene = load_scene_or_fail(args.scene) if args.scene else fallback.shipped_scene_of(shader)
+    result = fallback.derive_fallback(shader, args.profile, parse_defines(args.define), scene=scene)
+    writers = [(outputs["output"], text_writer(result.text))] if "output" in outputs else []
+    writers += [(outputs["asm"], text_writer(result.asm() + "\n"))] if "asm" in outputs else []
+    replace_files(writers)
+    if args.format == "json":
+        data = {**fallback.to_json(result, str(shader)), "outputs": [str(p) for p in outputs.values()]}
+        print(json.dumps(finite_or_null(data), indent=2, allow_nan=False))
+    else:
+        print("\n".join(fallback.summary(result, str(shader))))
+        for path in outputs.values():
+            print(f"wrote {path}")
+        if not outputs:
+            print(result.text, end="")
+    return EXIT_OK if result.fits else EXIT_FAIL
+
+
 # ---------------------------------------------------------------- wiring
 def cmd_bench(args: argparse.Namespace) -> int:
     from smcheck.tools import bench
@@ -579,6 +609,17 @@ def build_parser() -> argparse.ArgumentParser:
                    help="let run: images come from programs that do not fit their profile (an error otherwise); "
                         "the output and the JSON say which")
     p.set_defaults(func=cmd_compare)
+
+    p = sub.add_parser("fallback", help="derive a ps_3_0 shader's ps_2_x fallback: constant trip counts that fit, as GLSL 1.20 and assembly")
+    p.add_argument("shader", metavar="SHADER", help="a ps_3_0 shader with loops")
+    p.add_argument("--profile", choices=("ps_2_0", "ps_2_a", "ps_2_b"), default="ps_2_0", help="target profile (default: ps_2_0)")
+    p.add_argument("-o", "--output", metavar="OUT.frag", help="write the fallback's GLSL (default: print it)")
+    p.add_argument("--asm", metavar="OUT.asm", help="write its D3D9 assembly")
+    p.add_argument("--scene", metavar="SCENE", help="with several loops, rank the splits by image error on this scene "
+                   "(default: the shipped scene of the shader, if any)")
+    p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
+    p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
+    p.set_defaults(func=cmd_fallback)
 
     p = sub.add_parser("demo", help="Figure 1: normal, parallax, steep parallax (ps30) and its ps_2_0 fallback")
     p.add_argument("-o", "--output", metavar="PNG", default="figure1.png", help="output PNG (default: figure1.png)")

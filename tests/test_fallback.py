@@ -1,0 +1,167 @@
+"""smcheck fallback: every shipped ps30 shader's derived ps_2_0 fallback, against its goldens.
+
+tests/golden/fallback/ is written by benchmarks/fallback_reference.py (it needs Microsoft's
+compiler under Wine, which CI lacks): the GLSL and assembly of each fallback and verdicts.json
+with the trip counts chosen and Microsoft's verdicts.  Here each text is derived again from the
+recorded trip counts and must match; it must fit ps_2_0 per smcheck, pass glslangValidator and
+render on the GPU.  The search itself runs end to end on steep_parallax through the CLI.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+import subprocess
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from smcheck.cli import main
+from smcheck.fallback import derive_fallback
+from smcheck.pipeline import Source
+
+ROOT = Path(__file__).resolve().parent.parent
+GOLDEN = ROOT / "tests" / "golden" / "fallback"
+PS30 = sorted((ROOT / "shaders" / "ps30").glob("*.frag"))
+VERDICTS = json.loads((GOLDEN / "verdicts.json").read_text())
+
+
+def recorded(shader: Path, profile: str = "ps_2_0") -> dict:
+    return VERDICTS[f"{shader.stem}.{profile}"]
+
+
+def smcheck(capsys, *argv):
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    assert "Traceback" not in err
+    return code, out, err
+
+
+@pytest.fixture(scope="module")
+def derived():
+    """Each shipped ps30 shader's fallback, derived at its recorded trip counts."""
+    results = {}
+    for shader in PS30:
+        trips = [k["trips"] for k in recorded(shader)["smcheck"]["knobs"]]
+        results[shader.stem] = derive_fallback(shader.relative_to(ROOT), "ps_2_0", values=trips)
+    return results
+
+
+def test_every_shipped_ps30_shader_has_a_current_recorded_fallback():
+    for shader in PS30:
+        entry = recorded(shader)
+        assert entry["source_sha256"] == hashlib.sha256(shader.read_bytes()).hexdigest(), \
+            f"{shader.name} changed: run benchmarks/fallback_reference.py"
+        assert entry["microsoft_glsl"]["compiled"], f"Microsoft's compiler refused {shader.stem}'s fallback"
+        assert entry["microsoft_glsl"]["alu"] <= 64 and entry["microsoft_glsl"]["tex"] <= 32
+
+
+@pytest.mark.parametrize("shader", PS30, ids=lambda p: p.stem)
+def test_fallback_matches_its_golden_and_fits(shader, derived, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    fallback = derived[shader.stem]
+    assert fallback.text == (GOLDEN / f"{shader.stem}.ps_2_0.frag").read_text()
+    assert fallback.asm() + "\n" == (GOLDEN / f"{shader.stem}.ps_2_0.asm").read_text()
+    assert fallback.fits, f"{shader.stem}'s fallback does not fit ps_2_0"
+    assert "#version 120" in fallback.text and "textureLod" not in fallback.text
+
+
+@pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="glslang-tools not installed")
+@pytest.mark.parametrize("shader", PS30, ids=lambda p: p.stem)
+def test_glslang_accepts_the_golden_fallback(shader):
+    result = subprocess.run(["glslangValidator", "-S", "frag", str(GOLDEN / f"{shader.stem}.ps_2_0.frag")],
+                            capture_output=True, text=True, check=False)
+    assert result.returncode == 0, result.stdout
+
+
+@pytest.mark.gpu
+@pytest.mark.parametrize("shader", PS30, ids=lambda p: p.stem)
+def test_the_gpu_renders_the_golden_fallback(shader):
+    from smcheck.fallback import shipped_scene_of
+    from smcheck.gpu.render import render_scene
+    from smcheck.scene.run import with_resolution
+
+    scene = with_resolution(shipped_scene_of(shader), 64)
+    scene = replace(scene, shader_path=GOLDEN / f"{shader.stem}.ps_2_0.frag")
+    color = render_scene(scene).color
+    covered = ~np.isnan(color).any(axis=-1)
+    assert covered.sum() > 1000 and float(np.abs(color[covered, :3]).max()) > 0.05
+
+
+def test_cli_derives_the_steep_parallax_fallback(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    frag, asm = tmp_path / "fb.frag", tmp_path / "fb.asm"
+    code, out, _ = smcheck(capsys, "fallback", "shaders/ps30/steep_parallax.frag", "-o", frag, "--asm", asm,
+                           "--format", "json")
+    report = json.loads(out)
+    assert code == 0 and report["fits"] and [k["trips"] for k in report["knobs"]] == [9]
+    assert "float numSteps = 9.0;" in frag.read_text() and asm.read_text().startswith("ps_2_0")
+    one_more = derive_fallback("shaders/ps30/steep_parallax.frag", "ps_2_0", values=[10])
+    assert not one_more.fits, "the search must return the largest trip count that fits"
+
+
+def test_step_size_follows_the_trip_count(derived):
+    """numSteps (the step size's source) and the counted loop get the same N."""
+    text = derived["steep_parallax_shadow"].text
+    trips = [k.value for k in derived["steep_parallax_shadow"].knobs]
+    assert f"float numSteps = {trips[0]}.0;" in text and f"fallbackStep < {trips[0]};" in text
+    assert f"float numSteps = {trips[1]}.0;" in text and f"fallbackStep2 < {trips[1]};" in text
+
+
+def test_a_break_in_a_dynamic_loop_is_a_located_error(tmp_path, capsys):
+    shader = tmp_path / "b.frag"
+    shader.write_text("#version 330\nuniform sampler2D m; in vec2 uv; out vec4 c;\nvoid main() { vec2 p = uv; int i = 0;\n"
+                      "  while (i < int(uv.x * 9.0)) { p += 0.1; if (textureLod(m, p, 0.0).a > 0.5) break; ++i; }\n"
+                      "  c = vec4(p, 0.0, 1.0); }\n")
+    code, _, err = smcheck(capsys, "fallback", shader)
+    column = shader.read_text().splitlines()[3].index("break") + 1
+    assert code == 1 and f"{shader}:4:{column}: error: cannot derive a fallback: a break" in err
+
+
+def test_fallback_refuses_ps_3_0(capsys):
+    code, _, err = smcheck(capsys, "fallback", "shaders/ps30/pom.frag", "--profile", "ps_3_0")
+    assert code == 2 and "invalid choice: 'ps_3_0'" in err
+
+
+def test_doc_example_keeps_its_comments():
+    text = derive_fallback(Source("#version 330\n// keep me\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n", "k.frag")).text
+    assert "// keep me" in text and "gl_FragColor = vec4(1.0);" in text and "out vec4" not in text
+
+
+# ---------------------------------------------------------------- running what does not fit
+@pytest.fixture
+def relief32(tmp_path):
+    text = (ROOT / "shaders" / "scenes" / "relief.toml").read_text()
+    path = tmp_path / "relief.toml"
+    path.write_text(text.replace("resolution = [512, 512]", "resolution = [32, 32]"))
+    assert "[32, 32]" in path.read_text()
+    return path
+
+
+def test_running_a_program_that_does_not_fit_is_an_error(relief32, capsys):
+    code, out, err = smcheck(capsys, "run", relief32, "--profile", "ps_2_0")
+    assert code == 1 and not out
+    assert "error: too many arithmetic instruction slots: 156 > 64 (ps_2_0)" in err
+    assert "relief.frag does not fit ps_2_0, so it cannot run there; --ignore-budget runs it anyway" in err
+
+
+def test_ignore_budget_runs_it_and_says_so_first(relief32, capsys):
+    code, out, _ = smcheck(capsys, "run", relief32, "--profile", "ps_2_0", "--ignore-budget")
+    first = out.splitlines()[0]
+    assert code == 0 and first.startswith(f"{relief32}: warning: does not fit ps_2_0, ran anyway (--ignore-budget)")
+    assert "156 > 64" in first
+
+
+def test_compare_json_names_the_run_that_did_not_fit(relief32, tmp_path, capsys):
+    text = relief32.read_text().replace('profile = "ps_3_0"', 'profile = "ps_2_0"')
+    scene = tmp_path / "relief20.toml"
+    scene.write_text(text)
+    assert 'profile = "ps_2_0"' in text
+    assert smcheck(capsys, "compare", f"run:{scene}", f"run:{relief32}")[0] == 1
+    code, out, _ = smcheck(capsys, "compare", f"run:{scene}", f"run:{relief32}", "--ignore-budget", "--format", "json")
+    report = json.loads(out)
+    assert code == 0 and [item["image"] for item in report["ignored_budget"]] == [f"run:{scene}"]
+    assert report["ignored_budget"][0]["profile"] == "ps_2_0"
