@@ -7,7 +7,7 @@ LOD-rule difference (docs/equivalence.md) and leaves the march.  Steps and slots
 smcheck's budget.  Reads tests/golden/fallback/steep_parallax.ps_2_0.frag (write it with
 benchmarks/fallback_reference.py or ``smcheck fallback``).
 
-  python benchmarks/fallback_compare.py            # 256x256, about 10 s
+  python benchmarks/fallback_compare.py            # 256x256, about a minute
 """
 
 from __future__ import annotations
@@ -24,10 +24,27 @@ from smcheck.pipeline import compile_shader  # noqa: E402
 from smcheck.scene.run import run_scene, with_resolution  # noqa: E402
 from smcheck.scene.schema import load_scene  # noqa: E402
 
-VARIANTS = {
-    "derived (smcheck fallback)": (ROOT / "tests/golden/fallback/steep_parallax.ps_2_0.frag", {}),
-    "hand-written (ps20/steep_parallax_fallback.frag)": (ROOT / "shaders/ps20/steep_parallax_fallback.frag", {"STEPS": "11"}),
-}
+SCENES = ROOT / "shaders" / "scenes"
+ORIGINAL = ROOT / "shaders" / "ps30" / "steep_parallax.frag"
+
+
+def variants(scratch: Path) -> list[tuple[str, Path, dict, str, dict]]:
+    """(name, fallback shader, its defines, its scene, the original's defines)."""
+    from smcheck.fallback import derive_fallback
+
+    at_eleven = scratch / "steep_parallax.derived11.frag"
+    at_eleven.write_text(derive_fallback(ORIGINAL, "ps_2_0", values=[11]).text)
+    at_nine = scratch / "steep_parallax.derived9.frag"
+    at_nine.write_text(derive_fallback(ORIGINAL, "ps_2_0", values=[9]).text)
+    golden = ROOT / "tests/golden/fallback/steep_parallax.ps_2_0.frag"
+    hand = ROOT / "shaders/ps20/steep_parallax_fallback.frag"
+    return [
+        ("derived, recorded (Microsoft accepts)", golden, {}, "steep_parallax.toml", {}),
+        ("derived, smcheck's largest (Microsoft: too many ALU)", at_nine, {}, "steep_parallax.toml", {}),
+        ("hand-written ps20/steep_parallax_fallback.frag", hand, {"STEPS": "11"}, "steep_parallax_fallback.toml", {}),
+        ("derived at 11 steps (does not fit) vs the original -DSTEPS=11", at_eleven, {}, "steep_parallax.toml", {"STEPS": "11"}),
+        ("hand-written (11) vs the original -DSTEPS=11", hand, {"STEPS": "11"}, "steep_parallax_fallback.toml", {"STEPS": "11"}),
+    ]
 
 
 def scene_with_filter(scene, texture_filter: str | None):
@@ -38,20 +55,25 @@ def scene_with_filter(scene, texture_filter: str | None):
 
 
 def main() -> int:
-    base = with_resolution(load_scene(ROOT / "shaders/scenes/steep_parallax.toml"), 256)
+    import tempfile
+
+    original_scene = with_resolution(load_scene(SCENES / "steep_parallax.toml"), 256)
     print("| fallback | steps | ALU | TEX | PSNR, trilinear | within 1/255 | PSNR, level 0 | within 1/255 |")
     print("|---|---|---|---|---|---|---|---|")
-    for name, (shader, defines) in VARIANTS.items():
-        counts = compile_shader(shader, "ps_2_0", defines=defines).counts
-        cells = []
-        for texture_filter in (None, "linear"):
-            scene = scene_with_filter(base, texture_filter)
-            original = run_scene(scene, profile="ps_3_0").color
-            fallback = run_scene(scene, profile="ps_2_0", shader_override=shader, defines=defines).color
-            result = compare_images(fallback, original)
-            cells += [f"{result.psnr_db:.1f} dB", f"{(1 - result.frac_over_1_255) * 100:.1f} %"]
-        steps = defines.get("STEPS") or _derived_steps(shader)
-        print(f"| {name} | {steps} | {counts.arithmetic} | {counts.texture} | " + " | ".join(cells) + " |")
+    with tempfile.TemporaryDirectory() as scratch:
+        for name, shader, defines, scene_name, original_defines in variants(Path(scratch)):
+            counts = compile_shader(shader, "ps_2_0", defines=defines).counts
+            own_scene = with_resolution(load_scene(SCENES / scene_name), 256)
+            cells = []
+            for texture_filter in (None, "linear"):
+                original = run_scene(scene_with_filter(original_scene, texture_filter), profile="ps_3_0",
+                                     defines=original_defines).color
+                fallback = run_scene(scene_with_filter(own_scene, texture_filter), profile="ps_2_0",
+                                     shader_override=shader, defines=defines).color
+                result = compare_images(fallback, original)
+                cells += [f"{result.psnr_db:.1f} dB", f"{(1 - result.frac_over_1_255) * 100:.1f} %"]
+            steps = defines.get("STEPS") or _derived_steps(shader)
+            print(f"| {name} | {steps} | {counts.arithmetic} | {counts.texture} | " + " | ".join(cells) + " |", flush=True)
     return 0
 
 
