@@ -413,6 +413,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     outputs = planned_outputs(args, ("diff",))
     if args.tolerance is not None and not args.tolerance >= 0:
         raise UsageError(f"--tolerance {args.tolerance}: expected a number >= 0")
+    min_within = within_share(args.min_within)
     ignored: list[dict] = []
     a = image_from_spec(args.a, parse_defines(args.define), args.ignore_budget, ignored)
     b = image_from_spec(args.b, parse_defines(args.define), args.ignore_budget, ignored)
@@ -431,10 +432,16 @@ def cmd_compare(args: argparse.Namespace) -> int:
         for item in ignored:
             print(ignored_budget_line(item["image"], item["profile"], item["errors"]))
         print(comparison_text(args.a, args.b, result))
+    failed = []
     if args.tolerance is not None and result.max_abs > args.tolerance:
-        print(f"smcheck: max_abs {result.max_abs:.6g} exceeds --tolerance {args.tolerance:g}", file=sys.stderr)
-        return EXIT_FAIL
-    return EXIT_OK
+        failed.append(f"max_abs {result.max_abs:.6g} exceeds --tolerance {args.tolerance:g}")
+    if args.min_psnr is not None and not result.psnr_db >= args.min_psnr:
+        failed.append(f"PSNR {result.psnr_db:.1f} dB is below --min-psnr {args.min_psnr:g}")
+    if min_within is not None and not 1.0 - result.frac_over_1_255 >= min_within:
+        failed.append(f"{(1 - result.frac_over_1_255) * 100:.3f} % within 1/255 is below --min-within {args.min_within:g} %")
+    for failure in failed:
+        print(f"smcheck: {failure}", file=sys.stderr)
+    return EXIT_FAIL if failed else EXIT_OK
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
@@ -477,6 +484,42 @@ def cmd_fallback(args: argparse.Namespace) -> int:
         if not outputs:
             print(result.text, end="")
     return EXIT_OK if result.fits else EXIT_FAIL
+
+
+# ---------------------------------------------------------------- equiv
+def cmd_equiv(args: argparse.Namespace) -> int:
+    import json
+
+    from smcheck import equiv
+
+    outputs = planned_outputs(args, ("diff",))
+    gates = equiv.Gates(args.min_psnr, within_share(args.min_within), args.max_hit_texels)
+    scene = load_scene_or_fail(args.scene)
+    if args.fallback is not None and not Path(args.fallback).is_file():
+        raise UsageError(f"--fallback {args.fallback}: no such shader file")
+    verdict = equiv.judge(scene, args.profile, args.fallback, parse_defines(args.define), gates)
+    if outputs.get("diff"):
+        from smcheck.compare import difference_image
+
+        write_png(outputs["diff"], difference_image(verdict.emulated, verdict.native))
+    if args.format == "json":
+        print(json.dumps(finite_or_null(equiv.to_json(verdict)), indent=2, allow_nan=False))
+    else:
+        print("\n".join(equiv.report_lines(verdict)))
+    return EXIT_OK if verdict.passed else EXIT_FAIL
+
+
+def within_share(percent: float | None) -> float | None:
+    """``--min-within`` is a percentage of pixels."""
+    if percent is not None and not 0.0 <= percent <= 100.0:
+        raise UsageError(f"--min-within {percent:g}: expected a percentage from 0 to 100")
+    return None if percent is None else percent / 100.0
+
+
+def add_gate_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--min-psnr", type=float, metavar="DB", help="exit 1 when the PSNR is below DB")
+    p.add_argument("--min-within", type=float, metavar="PERCENT",
+                   help="exit 1 when fewer than PERCENT %% of the pixels are within 1/255 on every channel")
 
 
 # ---------------------------------------------------------------- wiring
@@ -604,6 +647,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
     p.add_argument("--diff", metavar="PNG", help="write |A - B| x16 as PNG (magenta: coverage differs)")
     p.add_argument("--tolerance", type=float, metavar="X", help="exit 1 when max_abs > X")
+    add_gate_arguments(p)
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro for both sides")
     p.add_argument("--ignore-budget", action="store_true",
                    help="let run: images come from programs that do not fit their profile (an error otherwise); "
@@ -620,6 +664,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.set_defaults(func=cmd_fallback)
+
+    p = sub.add_parser("equiv", help="one verdict: the emulated fallback (interpreter, ps_2_x) against the native loop (GPU)")
+    p.add_argument("--max-pixels", type=int, metavar="N", help="allow scenes with more pixels than the default limit (2048x4096; about 150 bytes each in the interpreter)")
+    p.add_argument("scene", metavar="LOOP_SCENE", help="a scene whose shader is the ps_3_0 loop")
+    p.add_argument("--fallback", metavar="FRAG", help="the fallback to judge (default: the one smcheck fallback derives)")
+    p.add_argument("--profile", choices=("ps_2_0", "ps_2_a", "ps_2_b"), default="ps_2_0", help="the fallback's profile (default: ps_2_0)")
+    add_gate_arguments(p)
+    p.add_argument("--max-hit-texels", type=float, metavar="T", help="exit 1 when a hit uv differs by more than T texels")
+    p.add_argument("--diff", metavar="PNG", help="write |emulated - native| x16 as PNG (magenta: coverage differs)")
+    p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
+    p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro for both sides")
+    p.set_defaults(func=cmd_equiv)
 
     p = sub.add_parser("demo", help="Figure 1: normal, parallax, steep parallax (ps30) and its ps_2_0 fallback")
     p.add_argument("-o", "--output", metavar="PNG", default="figure1.png", help="output PNG (default: figure1.png)")
