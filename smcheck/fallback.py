@@ -415,49 +415,52 @@ class Rewriter:
         return seen
 
     def speculate(self, loop, counts: list[A.Declarator]) -> None:
-        """The marching-ahead rewrite (module docstring, 2) with the knob N."""
+        """The marching-ahead rewrite (module docstring, 2) with the knob N: three edits around
+        the body (header, the body's braces, the commit) and the ahead names inside it."""
         src = self.source
         start, end = src.range(loop.span)
         cond_start, cond_end = src.range(loop.cond.span)
         body_start, body_end = src.range(loop.body.span)
-        inner = {symbol_key(d.ref) for d in walk(loop.body) if isinstance(d, A.Declarator)}
-        init = loop.init if isinstance(loop, A.For) else None
-        state: dict[tuple, tuple[str, str, str]] = {}  # key -> (name, ahead name, type)
-        for name in written_names(loop.body) + written_names(getattr(loop, "step", None)):
-            key = symbol_key(name.ref)
-            if key not in inner and key not in state:
-                state[key] = (name.name, self.fresh(f"{name.name}Ahead"), str(name.ref.type))
+        state = self.loop_state(loop)
         renames = [Edit(*src.range(n.span), state[symbol_key(n.ref)][1]) for n in walk(loop)
                    if isinstance(n, A.Name) and symbol_key(n.ref) in state]
         self.edits += [e for e in renames if cond_start <= e.start < cond_end or body_start <= e.start < body_end]
         marching, step = self.fresh("marching"), self.fresh("fallbackStep")
         indent = re.match(r"[ \t]*", src.text[src.line_of(start)[0]:]).group(0)
         was = " ".join(src.text[start:body_start].split())
+        init = loop.init if isinstance(loop, A.For) else None
         opening = ""
-        if init is not None:
+        if init is not None:  # the for statement's variable moves out of its header, into a block of its own
             opening = f"{{   // the for statement's own variable\n{indent}{' '.join(src.at(init.span).split()).rstrip(';')};\n{indent}"
         copies = "".join(f"{indent}{ty} {ahead} = {name};\n" for name, ahead, ty in state.values())
-        tail = []  # after the body's last line, whose newline and indent stay before the brace
-        if isinstance(loop, A.For) and loop.step is not None:
-            tail.append(f"{src.apply(renames, *src.range(loop.step.span))};")
-        tail.append(f"if ({marching}) {{ {' '.join(f'{name} = {ahead};' for name, ahead, _ in state.values())} }}")
         placeholder = f"@knob{len(self.knobs)}@"
         header = (f"{opening}// smcheck fallback: was {was}; marches ahead N trips, commits while the condition holds\n"
                   f"{indent}bool {marching} = true;\n{copies}"
                   f"{indent}for (int {step} = 0; {step} < {placeholder}; ++{step}) {{\n"
                   f"{indent}    {marching} = {marching} && (")
-        self.edits.append(Edit(start, cond_start, header))
-        self.edits.append(Edit(cond_end, body_start + 1, ");"))
+        tail = []  # after the body's last line, whose newline and indent stay before the brace
+        if isinstance(loop, A.For) and loop.step is not None:
+            tail.append(f"{src.apply(renames, *src.range(loop.step.span))};")
+        tail.append(f"if ({marching}) {{ {' '.join(f'{name} = {ahead};' for name, ahead, _ in state.values())} }}")
         closing = "    " + f"\n{indent}    ".join(tail) + f"\n{indent}}}" + (f"\n{indent}}}" if init is not None else "")
-        self.edits.append(Edit(body_end - 1, end, closing))
+        self.edits += [Edit(start, cond_start, header), Edit(cond_end, body_start + 1, ");"), Edit(body_end - 1, end, closing)]
         self.add_loop_knob(loop, counts, was, placeholder)
 
+    def loop_state(self, loop) -> dict[tuple, tuple[str, str, str]]:
+        """The variables the loop carries (written in its body or step, declared outside the
+        body): symbol -> (name, the fresh name of its ahead copy, its type)."""
+        inner = {symbol_key(d.ref) for d in walk(loop.body) if isinstance(d, A.Declarator)}
+        state: dict[tuple, tuple[str, str, str]] = {}
+        for name in written_names(loop.body) + written_names(getattr(loop, "step", None)):
+            key = symbol_key(name.ref)
+            if key not in inner and key not in state:
+                state[key] = (name.name, self.fresh(f"{name.name}Ahead"), str(name.ref.type))
+        return state
+
     def add_loop_knob(self, loop, counts: list[A.Declarator], was: str, placeholder: str) -> None:
-        sites = []
-        for decl in counts:
-            literal_float = decl.ref.type.kind == "float"
-            sites.append((self.source.range(decl.init.span), literal_float))
-        upper = max([MAX_TRIPS if not sites else 0] + [self.largest_literal(d.init) for d in counts]) or MAX_TRIPS
+        """The loop's knob: the header's trip count and the count locals' initialisers."""
+        sites = [(self.source.range(d.init.span), d.ref.type.kind == "float") for d in counts]
+        upper = max((self.largest_literal(d.init) for d in counts), default=MAX_TRIPS)
 
         def edits(n: int, sites=sites) -> list[Edit]:
             return [Edit(s, e, f"{n}.0" if is_float else str(n)) for (s, e), is_float in sites]
