@@ -1,4 +1,4 @@
-"""smcheck fallback: every shipped ps30 shader's derived ps_2_0 fallback, against its goldens.
+"""smcheck fallback: every shipped ps30 shader's derived ps_2_x fallbacks, against their goldens.
 
 tests/golden/fallback/ is written by benchmarks/fallback_reference.py (it needs Microsoft's
 compiler under Wine, which CI lacks): the GLSL and assembly of each fallback and verdicts.json
@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import shutil
 import subprocess
 from dataclasses import replace
 from pathlib import Path
@@ -27,10 +26,17 @@ ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = ROOT / "tests" / "golden" / "fallback"
 PS30 = sorted((ROOT / "shaders" / "ps30").glob("*.frag"))
 VERDICTS = json.loads((GOLDEN / "verdicts.json").read_text())
+PROFILES = sorted({key.split(".")[1] for key in VERDICTS})  # ps_2_0 always; ps_2_a where recorded
+CASES = [(shader, profile) for profile in PROFILES for shader in PS30]
+LIMITS = {"ps_2_0": (64, 32), "ps_2_a": (512, 512), "ps_2_b": (512, 512)}  # ALU, TEX slots
 
 
 def recorded(shader: Path, profile: str = "ps_2_0") -> dict:
     return VERDICTS[f"{shader.stem}.{profile}"]
+
+
+def case_id(case) -> str:
+    return f"{case[0].stem}.{case[1]}"
 
 
 def smcheck(capsys, *argv):
@@ -42,50 +48,52 @@ def smcheck(capsys, *argv):
 
 @pytest.fixture(scope="module")
 def derived():
-    """Each shipped ps30 shader's fallback, derived at its recorded trip counts."""
+    """Each shipped ps30 shader's fallbacks, derived at their recorded trip counts."""
     results = {}
-    for shader in PS30:
-        trips = [k["trips"] for k in recorded(shader)["smcheck"]["knobs"]]
-        results[shader.stem] = derive_fallback(shader.relative_to(ROOT), "ps_2_0", values=trips)
+    for shader, profile in CASES:
+        trips = [k["trips"] for k in recorded(shader, profile)["smcheck"]["knobs"]]
+        results[shader.stem, profile] = derive_fallback(shader.relative_to(ROOT), profile, values=trips)
     return results
 
 
 def test_every_shipped_ps30_shader_has_a_current_recorded_fallback():
-    for shader in PS30:
-        entry = recorded(shader)
+    assert "ps_2_0" in PROFILES
+    for shader, profile in CASES:
+        entry = recorded(shader, profile)
         assert entry["source_sha256"] == hashlib.sha256(shader.read_bytes()).hexdigest(), \
             f"{shader.name} changed: run benchmarks/fallback_reference.py"
-        assert entry["microsoft_glsl"]["compiled"], f"Microsoft's compiler refused {shader.stem}'s fallback"
-        assert entry["microsoft_glsl"]["alu"] <= 64 and entry["microsoft_glsl"]["tex"] <= 32
+        verdict = entry["microsoft_glsl"]
+        assert verdict["compiled"], f"Microsoft's compiler refused {shader.stem}'s {profile} fallback"
+        alu, tex = LIMITS[profile]
+        assert verdict.get("alu", verdict.get("approx_alu", 0)) <= alu and verdict.get("tex", verdict.get("approx_tex", 0)) <= tex
 
 
-@pytest.mark.parametrize("shader", PS30, ids=lambda p: p.stem)
-def test_fallback_matches_its_golden_and_fits(shader, derived, monkeypatch):
-    monkeypatch.chdir(ROOT)
-    fallback = derived[shader.stem]
-    assert fallback.text == (GOLDEN / f"{shader.stem}.ps_2_0.frag").read_text()
-    assert fallback.asm() + "\n" == (GOLDEN / f"{shader.stem}.ps_2_0.asm").read_text()
-    assert fallback.fits, f"{shader.stem}'s fallback does not fit ps_2_0"
+@pytest.mark.parametrize("case", CASES, ids=case_id)
+def test_fallback_matches_its_golden_and_fits(case, derived):
+    shader, profile = case
+    fallback = derived[shader.stem, profile]
+    assert fallback.text == (GOLDEN / f"{case_id(case)}.frag").read_text()
+    assert fallback.asm() + "\n" == (GOLDEN / f"{case_id(case)}.asm").read_text()
+    assert fallback.fits, f"{shader.stem}'s fallback does not fit {profile}"
     assert "#version 120" in fallback.text and "textureLod" not in fallback.text
 
 
-@pytest.mark.skipif(shutil.which("glslangValidator") is None, reason="glslang-tools not installed")
-@pytest.mark.parametrize("shader", PS30, ids=lambda p: p.stem)
-def test_glslang_accepts_the_golden_fallback(shader):
-    result = subprocess.run(["glslangValidator", "-S", "frag", str(GOLDEN / f"{shader.stem}.ps_2_0.frag")],
+@pytest.mark.parametrize("case", CASES, ids=case_id)
+def test_glslang_accepts_the_golden_fallback(case):
+    result = subprocess.run(["glslangValidator", "-S", "frag", str(GOLDEN / f"{case_id(case)}.frag")],
                             capture_output=True, text=True, check=False)
     assert result.returncode == 0, result.stdout
 
 
 @pytest.mark.gpu
-@pytest.mark.parametrize("shader", PS30, ids=lambda p: p.stem)
-def test_the_gpu_renders_the_golden_fallback(shader):
+@pytest.mark.parametrize("case", CASES, ids=case_id)
+def test_the_gpu_renders_the_golden_fallback(case):
     from smcheck.fallback import shipped_scene_of
     from smcheck.gpu.render import render_scene
     from smcheck.scene.run import with_resolution
 
-    scene = with_resolution(shipped_scene_of(shader), 64)
-    scene = replace(scene, shader_path=GOLDEN / f"{shader.stem}.ps_2_0.frag")
+    scene = with_resolution(shipped_scene_of(case[0]), 64)
+    scene = replace(scene, shader_path=GOLDEN / f"{case_id(case)}.frag")
     color = render_scene(scene).color
     covered = ~np.isnan(color).any(axis=-1)
     assert covered.sum() > 1000 and float(np.abs(color[covered, :3]).max()) > 0.05
@@ -105,8 +113,8 @@ def test_cli_derives_the_steep_parallax_fallback(tmp_path, capsys, monkeypatch):
 
 def test_step_size_follows_the_trip_count(derived):
     """numSteps (the step size's source) and the counted loop get the same N."""
-    text = derived["steep_parallax_shadow"].text
-    trips = [k.value for k in derived["steep_parallax_shadow"].knobs]
+    text = derived["steep_parallax_shadow", "ps_2_0"].text
+    trips = [k.value for k in derived["steep_parallax_shadow", "ps_2_0"].knobs]
     assert f"float numSteps = {trips[0]}.0;" in text and f"fallbackStep < {trips[0]};" in text
     assert f"float numSteps = {trips[1]}.0;" in text and f"fallbackStep2 < {trips[1]};" in text
 
