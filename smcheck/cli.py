@@ -464,10 +464,13 @@ def cmd_fallback(args: argparse.Namespace) -> int:
     from smcheck.output import replace_files, text_writer
 
     outputs = {name: Path(value) for name, value in (("output", args.output), ("asm", args.asm)) if value is not None}
+    wanted = {"output": SHADER_SUFFIXES, "asm": (".asm",)}
     for name, path in outputs.items():
-        if not str(path):
+        if not str(path) or str(path) == ".":
             raise UsageError(f"--{name}: expected a file name, got an empty string")
         check_writable(path, str(path))
+        if path.suffix.lower() not in wanted[name]:
+            raise UsageError(f"--{name} {path}: expected a {' or '.join(wanted[name])} file name")
     shader = expand_paths([args.shader])[0]
     scene = load_scene_or_fail(args.scene) if args.scene else fallback.shipped_scene_of(shader)
     result = fallback.derive_fallback(shader, args.profile, parse_defines(args.define), scene=scene)

@@ -4,9 +4,10 @@ The result is the original text edited in place, so its comments and names survi
 
 1. **GLSL 1.20**: ``#version 120``, ``in`` -> ``varying``, the ``out`` colour -> ``gl_FragColor``,
    ``texture`` -> ``texture2D``; what the profile lacks is replaced: explicit LOD
-   (``textureLod``) becomes the implicit LOD of ``texture2D`` (ps_2_x has no ``texldl``),
-   gradients (``textureGrad``) become ``texture2DGradARB`` where the profile has them (ps_2_a),
-   else the implicit LOD.
+   (``textureLod``; ps_2_x has no ``texldl``) becomes the gradients of the shader's one vec2
+   input (``texture2DGradARB``) where the profile has gradients (ps_2_a), else the implicit LOD
+   of ``texture2D``; ``textureGrad`` stays a gradient fetch in ps_2_a, else the implicit LOD.
+   The ``#if`` branches the given defines did not take are left out (the rewrite never saw them).
 2. **Loops with a trip count only known at run time** (``while (h.a < height && i < n)``) become
    a counted loop of N trips that marches *ahead* unconditionally and commits a trip's state
    only while the original condition still holds (the ahead copies' fetch coordinates do not
@@ -29,7 +30,8 @@ The result is the original text edited in place, so its comments and names survi
 3. **The search**: each knob is the largest value that fits the profile (``compile_shader`` and
    the cost model's limits; a binary search per knob).  With several knobs the candidates are the
    splits on the budget's frontier; with a scene, the one whose interpreter image is nearest the
-   ps_3_0 original's (RMSE of the colour) wins, else the most balanced one.
+   ps_3_0 original's (RMSE of the colour) wins, else the most balanced one.  A ``confirm``
+   callback (benchmarks/fallback_reference.py passes Microsoft's compiler) can step it down.
 
 :func:`derive_fallback` returns a :class:`Fallback` (text, knob values, counts, the frontier);
 ``smcheck fallback`` writes its GLSL and D3D9 assembly.  docs/fallback.md has the measurements.

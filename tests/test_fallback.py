@@ -173,3 +173,10 @@ def test_compare_json_names_the_run_that_did_not_fit(relief32, tmp_path, capsys)
     report = json.loads(out)
     assert code == 0 and [item["image"] for item in report["ignored_budget"]] == [f"run:{scene}"]
     assert report["ignored_budget"][0]["profile"] == "ps_2_0"
+
+
+def test_output_names_are_checked_before_any_work(tmp_path, capsys):
+    code, _, err = smcheck(capsys, "fallback", ROOT / "shaders" / "ps30" / "pom.frag", "-o", tmp_path / "x.png")
+    assert code == 2 and "expected a .frag or .fs or .glsl file name" in err
+    code, _, err = smcheck(capsys, "fallback", ROOT / "shaders" / "ps30" / "pom.frag", "--asm", tmp_path / "x.txt")
+    assert code == 2 and "--asm" in err and not (tmp_path / "x.txt").exists()
