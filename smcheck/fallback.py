@@ -586,6 +586,8 @@ class Search:
         ones = tuple(1 for _ in knobs)
         if not knobs:
             return [()] if self.compiled(()) is not None else []
+        if len(knobs) == 2:
+            return self.staircase()
         ranges = [range(1, self.largest(ones, i, k.upper) + 1) for i, k in enumerate(knobs[:-1])]
         points = []
         for head in _product(ranges):
@@ -594,6 +596,23 @@ class Search:
             if last:
                 points.append(head + (last,))
         return [p for p in points if not any(q != p and all(a >= b for a, b in zip(q, p)) for q in points)]
+
+
+    def staircase(self) -> list[tuple[int, int]]:
+        """The frontier of two knobs: as the first grows, the largest second one can only
+        shrink, so one walk down from its largest costs at most the two ranges' compiles."""
+        first_upper, second_upper = (k.upper for k in self.rewriter.knobs)
+        second = self.largest((1, 1), 1, second_upper)
+        points: list[tuple[int, int]] = []
+        for first in range(1, first_upper + 1):
+            while second and self.compiled((first, second)) is None:
+                second -= 1
+            if not second:
+                break
+            if points and points[-1][1] == second:
+                points.pop()  # the same second with a larger first: the earlier split is dominated
+            points.append((first, second))
+        return points
 
 
 def _product(ranges: list[range]) -> Iterator[tuple[int, ...]]:
