@@ -180,3 +180,22 @@ def test_output_names_are_checked_before_any_work(tmp_path, capsys):
     assert code == 2 and "expected a .frag or .fs or .glsl file name" in err
     code, _, err = smcheck(capsys, "fallback", ROOT / "shaders" / "ps30" / "pom.frag", "--asm", tmp_path / "x.txt")
     assert code == 2 and "--asm" in err and not (tmp_path / "x.txt").exists()
+
+
+@pytest.mark.parametrize("name", ["steep_parallax", "fur"])
+def test_marching_ahead_draws_the_loop_bit_for_bit(name, tmp_path, monkeypatch):
+    """At equal steps, fp32 and MIP level 0 (no LOD rule), the rewritten march is the loop: the
+    fallback in ps_2_0 mode (unrolled, if-converted) against the original -DSTEPS=11 (ps_3_0)."""
+    from smcheck.compare import compare_images
+    from smcheck.scene.run import run_scene, with_resolution
+    from smcheck.scene.schema import load_scene
+
+    monkeypatch.chdir(ROOT)
+    scene = with_resolution(load_scene(f"shaders/scenes/{name}.toml"), 48)
+    scene = replace(scene, textures={k: replace(t, filter="linear") for k, t in scene.textures.items()})
+    fallback = tmp_path / "fallback.frag"
+    fallback.write_text(derive_fallback(f"shaders/ps30/{name}.frag", "ps_2_0", values=[11]).text)
+    emulated = run_scene(scene, profile="ps_2_0", precision="fp32", shader_override=fallback).color
+    loop = run_scene(scene, profile="ps_3_0", defines={"STEPS": "11"}).color
+    result = compare_images(emulated, loop)
+    assert result.pixels > 1000 and result.max_abs == 0.0 and result.coverage_mismatch == 0
