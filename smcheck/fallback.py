@@ -693,7 +693,8 @@ def _does_not_fit(search: Search, rewriter: Rewriter, profile: str) -> SmcheckEr
         errors = [d for d in check_compiled(compiled).diagnostics if d.severity == "error"]
     except CompileError as exc:
         errors = [d for d in exc.diagnostics if d.severity == "error"]
-    advice = Diagnostic("error", None, f"no fallback fits {profile}, not even with one trip per loop", code="E-fallback")
+    advice = Diagnostic("error", None, f"no fallback fits {profile}, not even with one trip per loop "
+                        "(the locations above are in that fallback's text)", code="E-fallback")
     return SmcheckError([*errors, advice])
 
 

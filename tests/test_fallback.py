@@ -199,3 +199,16 @@ def test_marching_ahead_draws_the_loop_bit_for_bit(name, tmp_path, monkeypatch):
     loop = run_scene(scene, profile="ps_3_0", defines={"STEPS": "11"}).color
     result = compare_images(emulated, loop)
     assert result.pixels > 1000 and result.max_abs == 0.0 and result.coverage_mismatch == 0
+
+
+def test_nothing_fits_gives_the_budget_of_the_one_trip_version(tmp_path, capsys):
+    chain = "p = textureLod(m, p, 0.0).xy; " * 5  # five dependent reads: ps_2_0 allows three
+    shader = tmp_path / "chain.frag"
+    shader.write_text("#version 330\nuniform sampler2D m; in vec2 uv; out vec4 c;\n"
+                      f"void main() {{ vec2 p = uv; {chain}\n"
+                      "  int i = 0; float n = floor(uv.x * 9.0); while (i < int(n)) { p += 0.01; ++i; }\n"
+                      "  c = vec4(p, 0.0, 1.0); }\n")
+    out = tmp_path / "out.frag"
+    code, _, err = smcheck(capsys, "fallback", shader, "-o", out)
+    assert code == 1 and "dependent" in err and "no fallback fits ps_2_0, not even with one trip per loop" in err
+    assert not out.exists()
