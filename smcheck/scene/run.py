@@ -11,7 +11,7 @@
    ``specialise=True`` the scene's uniforms become constants first
    (``scene_budget.scene_constants``), the program ``smcheck budget --scene`` counts in its
    "specialised" column, so folding and DCE drop what the scene cannot reach;
-   With ``budget="enforce"`` (``smcheck run``, compare's ``run:``) a program that does not fit
+   with ``budget="enforce"`` (``smcheck run``, compare's ``run:``) a program that does not fit
    its profile stops here with the budget's located diagnostics; ``budget="report"``
    (``--ignore-budget``) runs it anyway and records why in :attr:`SceneRun.budget_errors`;
    the default ``"skip"`` does not count (the research callers run any profile);
