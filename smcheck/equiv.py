@@ -85,8 +85,8 @@ def judge(scene, profile: str = "ps_2_0", fallback_path: str | Path | None = Non
         hit = None
         if fallback_hit is not None:
             hit_defines = {**defines, HIT_DEFINE: "1"}
-            hits = _pair(scene, emulated_scene, fallback_hit, profile, hit_defines)
-            hit = _hit_agreement(*hits, _texel_scale(scene))
+            emulated_hit, native_hit = _pair(scene, emulated_scene, fallback_hit, profile, hit_defines)
+            hit = _hit_agreement(emulated_hit, native_hit, _texel_scale(scene))
     verdict = Verdict(str(scene.path), name, profile, compare_images(*colour), compare_images(*flat), None,
                       emulated=colour[0], native=colour[1])
     verdict.hit = hit[0] if hit else None

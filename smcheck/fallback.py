@@ -53,7 +53,7 @@ import bisect
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterator, Mapping, Sequence
+from typing import Any, Callable, Iterator, Mapping, Sequence
 
 from smcheck.diagnostics import Diagnostic, SmcheckError, Span
 from smcheck.frontend import glsl_ast as A
@@ -130,8 +130,9 @@ def walk(node) -> Iterator[A.Node]:
         yield from walk(child)
 
 
-def symbol_key(symbol) -> tuple | None:
-    return None if symbol is None else (symbol.name, symbol.span)
+def symbol_key(symbol) -> tuple:
+    """What identifies a symbol (two locals called ``h`` are two); () for none."""
+    return () if symbol is None else (symbol.name, symbol.span)
 
 
 def conjuncts(expr: A.Expr) -> list[A.Expr]:
@@ -284,7 +285,7 @@ class Rewriter:
                 self.rewrite_texture_call(call)
 
     def rewrite_texture_call(self, call: A.Call) -> None:
-        sampler_kind = getattr(call.args[0].ty, "kind", "sampler2D")
+        sampler_kind = getattr(getattr(call.args[0], "ty", None), "kind", "sampler2D")
         shape = {"sampler2D": "2D", "samplerCube": "Cube", "sampler3D": "3D"}.get(sampler_kind)
         if shape is None:
             raise self.error(call.span, f"no GLSL 1.20 texture function for {sampler_kind}")
@@ -335,16 +336,16 @@ class Rewriter:
         if isinstance(loop, A.DoWhile):
             raise self.error(loop.span, "a do-while loop; write it as a while loop")
         parts = conjuncts(loop.cond) if loop.cond is not None else []
-        counters = [p for p in parts if self.counter_bound(p, loop) is not None]
-        if len(parts) == 1 and counters and is_constant(self.counter_bound(parts[0], loop)):
-            self.macro_knob(self.counter_bound(parts[0], loop), loop)
+        bounds = [bound for bound in (self.counter_bound(p, loop) for p in parts) if bound is not None]
+        if len(parts) == 1 and bounds and is_constant(bounds[0]):
+            self.macro_knob(bounds[0], loop)
             return
         for item in walk(loop.body):
             if isinstance(item, (A.Break, A.Continue, A.Return, A.Discard)):
                 raise self.error(item.span, "a break, continue, return or discard in a loop with a run-time trip count")
         if not isinstance(loop.body, A.Block):
             raise self.error(loop.body.span, "the loop's body must be a { block }")
-        counts = self.count_locals(loop, function, [self.counter_bound(p, loop) for p in counters])
+        counts = self.count_locals(loop, function, bounds)
         self.speculate(loop, counts)
 
     def counter_bound(self, expr: A.Expr, loop) -> A.Expr | None:
@@ -362,9 +363,8 @@ class Rewriter:
         for word in re.findall(r"[A-Za-z_]\w*", self.source.at(bound.span)):
             define = re.search(rf"^[ \t]*#[ \t]*define[ \t]+{word}[ \t]+(\d+)[ \t]*$", self.source.text, re.M)
             if define and not any(k.name == f"macro {word}" for k in self.knobs):
-                start, end = define.span(1)
-                self.knobs.append(Knob(f"macro {word}", int(define.group(1)),
-                                       lambda n, s=start, e=end: [Edit(s, e, str(n))], was=define.group(1)))
+                self.knobs.append(Knob(f"macro {word}", int(define.group(1)), value_edit(*define.span(1)),
+                                       was=define.group(1)))
 
     def count_locals(self, loop, function, bounds: list[A.Expr]) -> list[A.Declarator]:
         """The locals a trip count comes from: the root of each counter bound (through
@@ -428,7 +428,8 @@ class Rewriter:
                    if isinstance(n, A.Name) and symbol_key(n.ref) in state]
         self.edits += [e for e in renames if cond_start <= e.start < cond_end or body_start <= e.start < body_end]
         marching, step = self.fresh("marching"), self.fresh("fallbackStep")
-        indent = re.match(r"[ \t]*", src.text[src.line_of(start)[0]:]).group(0)
+        before = src.text[src.line_of(start)[0]:start]
+        indent = before[: len(before) - len(before.lstrip(" \t"))]
         was = " ".join(src.text[start:body_start].split())
         init = loop.init if isinstance(loop, A.For) else None
         opening = ""
@@ -455,14 +456,18 @@ class Rewriter:
         state: dict[tuple, tuple[str, str, str]] = {}
         for name in written_names(loop.body) + written_names(getattr(loop, "step", None)):
             key = symbol_key(name.ref)
-            if key not in inner and key not in state:
+            if name.ref is not None and key not in inner and key not in state:
                 state[key] = (name.name, self.fresh(f"{name.name}Ahead"), str(name.ref.type))
         return state
 
     def add_loop_knob(self, loop, counts: list[A.Declarator], was: str, placeholder: str) -> None:
         """The loop's knob: the header's trip count and the count locals' initialisers."""
-        sites = [(self.source.range(d.init.span), d.ref.type.kind == "float") for d in counts]
-        upper = max((self.largest_literal(d.init) for d in counts), default=MAX_TRIPS)
+        sites, uppers = [], []
+        for decl in counts:
+            if decl.init is not None and decl.ref is not None:
+                sites.append((self.source.range(decl.init.span), decl.ref.type.kind == "float"))
+                uppers.append(self.largest_literal(decl.init))
+        upper = max(uppers, default=MAX_TRIPS)
 
         def edits(n: int, sites=sites) -> list[Edit]:
             return [Edit(s, e, f"{n}.0" if is_float else str(n)) for (s, e), is_float in sites]
@@ -526,6 +531,11 @@ def active_lines(lines: list[str], filename: str, defines: Mapping[str, str] | N
     return set(range(version + 1)) | {int(n) for n in re.findall(r"__fallback_line_(\d+)", text)}
 
 
+def value_edit(start: int, end: int) -> Callable[[int], list[Edit]]:
+    """A knob that writes its value over [start, end) (a macro's value)."""
+    return lambda n: [Edit(start, end, str(n))]
+
+
 def render_text(source: SourceText, rewriter: Rewriter, values: Sequence[int]) -> str:
     """The fallback's text with each knob at its value."""
     edits = list(rewriter.edits)
@@ -546,7 +556,7 @@ class Search:
     def __init__(self, source: SourceText, rewriter: Rewriter, profile: str, defines: Mapping[str, str] | None):
         self.source, self.rewriter, self.profile, self.defines = source, rewriter, profile, defines
         self.results: dict[tuple[int, ...], Compiled | None] = {}
-        self.reference = None  # the original's image on the scene, once measured
+        self.reference: Any = None  # the original's image on the scene (numpy), once measured
 
     def compiled(self, values: tuple[int, ...]) -> Compiled | None:
         """The candidate compiled when it fits, else None."""
@@ -598,12 +608,12 @@ class Search:
         return [p for p in points if not any(q != p and all(a >= b for a, b in zip(q, p)) for q in points)]
 
 
-    def staircase(self) -> list[tuple[int, int]]:
+    def staircase(self) -> list[tuple[int, ...]]:
         """The frontier of two knobs: as the first grows, the largest second one can only
         shrink, so one walk down from its largest costs at most the two ranges' compiles."""
         first_upper, second_upper = (k.upper for k in self.rewriter.knobs)
         second = self.largest((1, 1), 1, second_upper)
-        points: list[tuple[int, int]] = []
+        points: list[tuple[int, ...]] = []
         for first in range(1, first_upper + 1):
             while second and self.compiled((first, second)) is None:
                 second -= 1
@@ -642,6 +652,8 @@ def derive_fallback(shader: str | Path | Source, profile: str = "ps_2_0", define
                                        code="E-usage")])
     original = compile_shader(shader, "ps_3_0", defines=defines)
     source = SourceText(original.sources[original.filename], original.filename)
+    if original.frontend.unit is None:  # compile_shader raises before this; a guard for the type checker
+        raise SmcheckError([Diagnostic("error", None, f"{original.filename}: no syntax tree", code="E-fallback")])
     rewriter = Rewriter(original.frontend.unit, source, get_profile(profile))
     rewriter.rewrite_texture_calls()
     rewriter.rewrite_interface()
@@ -728,11 +740,12 @@ def _image_error(scene, search: Search, values: tuple[int, ...], shader, defines
 
 
 def shipped_scene_of(shader: str | Path):
-    """The shipped scene that draws ``shader`` (the same file), or None."""
-    from smcheck.scene.schema import load_scene, shipped_shader_dir
+    """The scene in the ``scenes`` folder beside the shader's folder (``shaders/scenes`` for
+    ``shaders/ps30/x.frag``) that draws ``shader`` (the same file), or None."""
+    from smcheck.scene.schema import load_scene
 
     wanted = Path(shader).resolve()
-    for path in sorted((shipped_shader_dir() / "scenes").glob("*.toml")):
+    for path in sorted((wanted.parent.parent / "scenes").glob("*.toml")):
         try:
             scene = load_scene(path)
         except SmcheckError:
