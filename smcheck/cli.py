@@ -398,8 +398,11 @@ def check_scene_against_shader(scene, defines) -> None:
     print_warnings(problems)
 
 
-def image_from_spec(spec: str, defines: dict[str, str]):
-    """``run:SCENE[@SHADER]``, ``render:SCENE[@SHADER]`` or a ``.npy`` path -> float32 (H, W, 4)."""
+def image_from_spec(spec: str, defines: dict[str, str], ignore_budget: bool = False, ignored: list | None = None):
+    """``run:SCENE[@SHADER]``, ``render:SCENE[@SHADER]`` or a ``.npy`` path -> float32 (H, W, 4).
+
+    A ``run:`` program that does not fit its profile is an error unless ``ignore_budget``; then
+    ``{"image": spec, "profile": ..., "errors": [...]}`` is appended to ``ignored``."""
     kind, sep, rest = spec.partition(":")
     if sep and kind in ("run", "render"):
         scene_path, _, shader = rest.partition("@")
@@ -414,8 +417,11 @@ def image_from_spec(spec: str, defines: dict[str, str]):
             return render(scene, defines, shader or None).color
         from smcheck.scene.run import run_scene
 
-        result = run_scene(scene, shader_override=shader or None, defines=defines)
+        result = run_scene(scene, shader_override=shader or None, defines=defines,
+                           budget="report" if ignore_budget else "enforce")
         print_warnings(result.warnings)
+        if not result.fits and ignored is not None:
+            ignored.append({"image": spec, "profile": result.profile, "errors": result.budget_errors})
         return result.color
     return load_npy(spec)
 
@@ -495,9 +501,12 @@ def cmd_run(args: argparse.Namespace) -> int:
     outputs = planned_outputs(args, ("output", "npy", "heatmap"))
     scene = load_scene_or_fail(args.scene)
     result = runscene.run_scene(scene, profile=args.profile, precision=args.precision,
-                                defines=parse_defines(args.define), specialise=args.specialise)
+                                defines=parse_defines(args.define), specialise=args.specialise,
+                                budget="report" if args.ignore_budget else "enforce")
     print_warnings(result.warnings)
     write_images(outputs, result.color, heat=(result.executed, result.texture_reads))
+    if not result.fits:
+        print(ignored_budget_line(args.scene, result.profile, result.budget_errors))
     print(f"{args.scene}: ran {scene.shader_path.name} as {result.profile} ({result.profile_reason}), "
           f"{result.precision}{', specialised' if result.specialised else ''}, {scene.width}x{scene.height}, {int(result.covered.sum())} pixels in "
           f"{result.seconds * 1e3:.0f} ms; executed per pixel mean {nanmean(result.executed):.1f}, "
@@ -506,6 +515,11 @@ def cmd_run(args: argparse.Namespace) -> int:
         print(f"{args.scene}: warning: {result.limited_pixels} pixels hit the {result.profile} loop or "
               f"executed-instruction limit", file=sys.stderr)
     return EXIT_OK
+
+
+def ignored_budget_line(image: str, profile: str, errors: Sequence[str]) -> str:
+    """The first line of a run that did not fit its profile (``--ignore-budget``)."""
+    return f"{image}: warning: does not fit {profile}, ran anyway (--ignore-budget): {'; '.join(errors)}"
 
 
 def cmd_render(args: argparse.Namespace) -> int:
@@ -529,8 +543,10 @@ def cmd_compare(args: argparse.Namespace) -> int:
     outputs = planned_outputs(args, ("diff",))
     if args.tolerance is not None and not args.tolerance >= 0:
         raise UsageError(f"--tolerance {args.tolerance}: expected a number >= 0")
-    a = image_from_spec(args.a, parse_defines(args.define))
-    b = image_from_spec(args.b, parse_defines(args.define))
+    min_within = within_share(args.min_within)
+    ignored: list[dict] = []
+    a = image_from_spec(args.a, parse_defines(args.define), args.ignore_budget, ignored)
+    b = image_from_spec(args.b, parse_defines(args.define), args.ignore_budget, ignored)
     if a.shape[:2] != b.shape[:2]:
         raise FileError(f"image sizes differ: {args.a} is {a.shape[1]}x{a.shape[0]}, "
                        f"{args.b} is {b.shape[1]}x{b.shape[0]}")
@@ -540,13 +556,22 @@ def cmd_compare(args: argparse.Namespace) -> int:
     if args.format == "json":
         data = result.to_json()
         data = {k: data[k] for k in ("pixels", "max_abs", "rmse", "psnr_db", "frac_over_1_255", "coverage_mismatch", "worst")}
+        data["ignored_budget"] = ignored  # run: programs that do not fit their profile (--ignore-budget)
         print(json.dumps(finite_or_null(data), indent=2, allow_nan=False))
     else:
+        for item in ignored:
+            print(ignored_budget_line(item["image"], item["profile"], item["errors"]))
         print(comparison_text(args.a, args.b, result))
+    failed = []
     if args.tolerance is not None and result.max_abs > args.tolerance:
-        print(f"smcheck: max_abs {result.max_abs:.6g} exceeds --tolerance {args.tolerance:g}", file=sys.stderr)
-        return EXIT_FAIL
-    return EXIT_OK
+        failed.append(f"max_abs {result.max_abs:.6g} exceeds --tolerance {args.tolerance:g}")
+    if args.min_psnr is not None and not result.psnr_db >= args.min_psnr:
+        failed.append(f"PSNR {result.psnr_db:.1f} dB is below --min-psnr {args.min_psnr:g}")
+    if min_within is not None and not 1.0 - result.frac_over_1_255 >= min_within:
+        failed.append(f"{(1 - result.frac_over_1_255) * 100:.3f} % within 1/255 is below --min-within {args.min_within:g} %")
+    for failure in failed:
+        print(f"smcheck: {failure}", file=sys.stderr)
+    return EXIT_FAIL if failed else EXIT_OK
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
@@ -559,6 +584,75 @@ def cmd_demo(args: argparse.Namespace) -> int:
     write_png(outputs["output"], figure)
     print(f"wrote {outputs['output']}")
     return EXIT_OK
+
+
+# ---------------------------------------------------------------- fallback
+def cmd_fallback(args: argparse.Namespace) -> int:
+    import json
+
+    from smcheck import fallback
+    from smcheck.output import replace_files, text_writer
+
+    outputs = {name: Path(value) for name, value in (("output", args.output), ("asm", args.asm)) if value is not None}
+    wanted = {"output": SHADER_SUFFIXES, "asm": (".asm",)}
+    for name, path in outputs.items():
+        if not str(path) or str(path) == ".":
+            raise UsageError(f"--{name}: expected a file name, got an empty string")
+        check_writable(path, str(path))
+        if path.suffix.lower() not in wanted[name]:
+            raise UsageError(f"--{name} {path}: expected a {' or '.join(wanted[name])} file name")
+    shader = expand_paths([args.shader])[0]
+    scene = load_scene_or_fail(args.scene) if args.scene else fallback.shipped_scene_of(shader)
+    result = fallback.derive_fallback(shader, args.profile, parse_defines(args.define), scene=scene)
+    writers = [(outputs["output"], text_writer(result.text))] if "output" in outputs else []
+    writers += [(outputs["asm"], text_writer(result.asm() + "\n"))] if "asm" in outputs else []
+    replace_files(writers)
+    if args.format == "json":
+        data = {**fallback.to_json(result, str(shader)), "outputs": [str(p) for p in outputs.values()]}
+        print(json.dumps(finite_or_null(data), indent=2, allow_nan=False))
+    else:
+        print("\n".join(fallback.summary(result, str(shader))))
+        for path in outputs.values():
+            print(f"wrote {path}")
+        if not outputs:
+            print(result.text, end="")
+    return EXIT_OK if result.fits else EXIT_FAIL
+
+
+# ---------------------------------------------------------------- equiv
+def cmd_equiv(args: argparse.Namespace) -> int:
+    import json
+
+    from smcheck import equiv
+
+    outputs = planned_outputs(args, ("diff",))
+    gates = equiv.Gates(args.min_psnr, within_share(args.min_within), args.max_hit_texels)
+    scene = load_scene_or_fail(args.scene)
+    if args.fallback is not None and not Path(args.fallback).is_file():
+        raise UsageError(f"--fallback {args.fallback}: no such shader file")
+    verdict = equiv.judge(scene, args.profile, args.fallback, parse_defines(args.define), gates)
+    if outputs.get("diff"):
+        from smcheck.compare import difference_image
+
+        write_png(outputs["diff"], difference_image(verdict.emulated, verdict.native))
+    if args.format == "json":
+        print(json.dumps(finite_or_null(equiv.to_json(verdict)), indent=2, allow_nan=False))
+    else:
+        print("\n".join(equiv.report_lines(verdict)))
+    return EXIT_OK if verdict.passed else EXIT_FAIL
+
+
+def within_share(percent: float | None) -> float | None:
+    """``--min-within`` is a percentage of pixels."""
+    if percent is not None and not 0.0 <= percent <= 100.0:
+        raise UsageError(f"--min-within {percent:g}: expected a percentage from 0 to 100")
+    return None if percent is None else percent / 100.0
+
+
+def add_gate_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--min-psnr", type=float, metavar="DB", help="exit 1 when the PSNR is below DB")
+    p.add_argument("--min-within", type=float, metavar="PERCENT",
+                   help="exit 1 when fewer than PERCENT %% of the pixels are within 1/255 on every channel")
 
 
 # ---------------------------------------------------------------- wiring
@@ -679,6 +773,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="run the program specialised on the scene's uniforms (as budget --scene counts it); "
                         "it draws the same pixels")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
+    p.add_argument("--ignore-budget", action="store_true",
+                   help="run a program that does not fit its profile (an error otherwise); the output says so")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("render", help="render a scene with OpenGL (moderngl, headless EGL)")
@@ -697,8 +793,35 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
     p.add_argument("--diff", metavar="PNG", help="write |A - B| x16 as PNG (magenta: coverage differs)")
     p.add_argument("--tolerance", type=float, metavar="X", help="exit 1 when max_abs > X")
+    add_gate_arguments(p)
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro for both sides")
+    p.add_argument("--ignore-budget", action="store_true",
+                   help="let run: images come from programs that do not fit their profile (an error otherwise); "
+                        "the output and the JSON say which")
     p.set_defaults(func=cmd_compare)
+
+    p = sub.add_parser("fallback", help="derive a ps_3_0 shader's ps_2_x fallback: constant trip counts that fit, as GLSL 1.20 and assembly")
+    p.add_argument("shader", metavar="SHADER", help="a ps_3_0 shader with loops")
+    p.add_argument("--profile", choices=("ps_2_0", "ps_2_a", "ps_2_b"), default="ps_2_0", help="target profile (default: ps_2_0)")
+    p.add_argument("-o", "--output", metavar="OUT.frag", help="write the fallback's GLSL (default: print it)")
+    p.add_argument("--asm", metavar="OUT.asm", help="write its D3D9 assembly")
+    p.add_argument("--scene", metavar="SCENE", help="with several loops, rank the splits by image error on this scene "
+                   "(default: the shipped scene of the shader, if any)")
+    p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
+    p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
+    p.set_defaults(func=cmd_fallback)
+
+    p = sub.add_parser("equiv", help="one verdict: the emulated fallback (interpreter, ps_2_x) against the native loop (GPU)")
+    p.add_argument("--max-pixels", type=int, metavar="N", help="allow scenes with more pixels than the default limit (2048x4096; about 150 bytes each in the interpreter)")
+    p.add_argument("scene", metavar="LOOP_SCENE", help="a scene whose shader is the ps_3_0 loop")
+    p.add_argument("--fallback", metavar="FRAG", help="the fallback to judge (default: the one smcheck fallback derives)")
+    p.add_argument("--profile", choices=("ps_2_0", "ps_2_a", "ps_2_b"), default="ps_2_0", help="the fallback's profile (default: ps_2_0)")
+    add_gate_arguments(p)
+    p.add_argument("--max-hit-texels", type=float, metavar="T", help="exit 1 when a hit uv differs by more than T texels")
+    p.add_argument("--diff", metavar="PNG", help="write |emulated - native| x16 as PNG (magenta: coverage differs)")
+    p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
+    p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro for both sides")
+    p.set_defaults(func=cmd_equiv)
 
     p = sub.add_parser("demo", help="Figure 1: normal, parallax, steep parallax (ps30) and its ps_2_0 fallback")
     p.add_argument("-o", "--output", metavar="PNG", default="figure1.png", help="output PNG (default: figure1.png)")
