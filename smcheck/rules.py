@@ -101,6 +101,8 @@ _OTHER_RULES = {
     "E-emit-asm": "the program cannot be written as D3D9 assembly",
     "E-emit-glsl": "the program cannot be written as GLSL 330",
     "X3511": "a loop that cannot be unrolled (Microsoft's X3511)",
+    "E-fallback": "no fallback can be derived for the lower profile",
+    "E-run-over-budget": "running a program on a profile it does not fit (--ignore-budget allows it)",
     # files, scenes, the GPU
     "E-io": "a file that cannot be read",
     "E-encoding": "a file that is not UTF-8",

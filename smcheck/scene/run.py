@@ -317,7 +317,7 @@ def check_budget(compiled: Compiled, budget: str) -> list[Diagnostic]:
     errors = [d for d in check_compiled(compiled).diagnostics if d.severity == "error"]
     if errors and budget == "enforce":
         advice = Diagnostic("error", None, f"{Path(compiled.filename).name} does not fit {compiled.profile.name}, "
-                                           "so it cannot run there; --ignore-budget runs it anyway", code="E-budget-run")
+                                           "so it cannot run there; --ignore-budget runs it anyway", code="E-run-over-budget")
         raise SmcheckError([*errors, advice])
     return errors
 
