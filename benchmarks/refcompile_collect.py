@@ -74,7 +74,7 @@ COMPACT_KEYS = ("compiled", "error_codes", "refused_by", "reason", "alu", "tex",
 DEFAULT_SEEDS = "0:1000"
 
 # "(T texture, A arithmetic)" is left out when the shader has no texture instruction
-APPROX = re.compile(r"^// approximately (\d+) instruction slots used(?: \((\d+) texture, (\d+) arithmetic\))?", re.MULTILINE)
+APPROX = re.compile(r"^// approximately (\d+) instruction slots? used(?: \((\d+) texture, (\d+) arithmetic\))?", re.MULTILINE)
 VALIDATOR = re.compile(r"MS validator \(exact[^)]*\): alu=(\d+) tex=(\d+) total=(\d+)")
 INSTRUCTIONS = re.compile(r"instructions in the listing \(not def/dcl\): (\d+)")
 ERROR_CODE = re.compile(r"error (X\d{4})")
@@ -249,11 +249,28 @@ def direct_python(scratch: Path) -> None:
     ENV = {**os.environ, "PATH": f"{bin_dir}{os.pathsep}{os.environ.get('PATH', '')}"}
 
 
+def run_refcompile(argv: list[str], cwd: Path, attempts: int = 3) -> subprocess.CompletedProcess:
+    """One refcompile.sh run, retried when it was interrupted rather than refused.
+
+    A refusal prints Microsoft's errors (and "COMPILE FAILED"); a run that exits 2 with neither,
+    or dies of a signal, had its wine process killed from outside (e.g. `wineserver -k` by another
+    user of the same Wine prefix), and says nothing about the shader.
+    """
+    for _ in range(attempts):
+        result = subprocess.run(argv, capture_output=True, text=True, cwd=cwd, timeout=300, check=False, env=ENV)
+        output = result.stdout + result.stderr
+        interrupted = result.returncode < 0 or (
+            result.returncode == 2 and not ERROR_CODE.search(output) and "COMPILE FAILED" not in output)
+        if not interrupted:
+            return result
+        time.sleep(2)
+    return result
+
+
 def compile_one(refcompile: str, path: Path, profile: str) -> tuple[str, int]:
     with tempfile.TemporaryDirectory() as scratch:
         source = reference_input(path, Path(scratch))
-        result = subprocess.run([refcompile, str(source), profile], capture_output=True, text=True,
-                                cwd=path.parent, timeout=300, check=False, env=ENV)
+        result = run_refcompile([refcompile, str(source), profile], path.parent)
     output = result.stdout + result.stderr
     if source != path:
         output = output.replace(str(source.parent) + "/", "<tmp>/")
@@ -278,13 +295,12 @@ def compile_pair(refcompile: str, path: Path) -> dict[str, tuple[str, int]]:
             return TEMP_PATH.sub("<tmp>/", output)
 
         source = reference_input(path, Path(scratch))
-        first = subprocess.run([refcompile, "--keep", str(keep), str(source), PROFILES[0]],
-                               capture_output=True, text=True, cwd=path.parent, timeout=300, check=False, env=ENV)
+        first = run_refcompile([refcompile, "--keep", str(keep), str(source), PROFILES[0]], path.parent)
         results[PROFILES[0]] = (clean(first.stdout + first.stderr), first.returncode)
         hlsl = keep / f"{source.stem}.hlsl"
         for profile in PROFILES[1:]:
             argv = [refcompile, str(hlsl), profile] if hlsl.exists() else [refcompile, str(source), profile]
-            run = subprocess.run(argv, capture_output=True, text=True, cwd=path.parent, timeout=300, check=False, env=ENV)
+            run = run_refcompile(argv, path.parent)
             results[profile] = (clean(run.stdout + run.stderr), run.returncode)
     return results
 
