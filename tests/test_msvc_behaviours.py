@@ -236,6 +236,64 @@ FXC_PS30_CHOICES = {
 }
 
 
+# ---------------------------------------------------------------- built-in expansions (issue 10)
+# fxc's own code for each built-in (calls.py): atan / atan2 / acos polynomials, sin / cos of a
+# vector as its cos polynomial, tan, mod as x - y * floor(x / y), sign as two cmp + add, trunc,
+# sinh / cosh / tanh.  ``a`` is a varying, ``b`` and ``e`` uniforms.  Their values are checked
+# against llvmpipe below (test_builtin_expansions_compute_what_the_gpu_computes).
+_ES110 = "#version 110\nvarying vec4 a;\nuniform vec4 b;\nuniform float e;\nvoid main() { gl_FragColor = %s; }\n"
+_V330 = "#version 330\nin vec4 a;\nuniform vec4 b;\nout vec4 color;\nvoid main() { color = %s; }\n"
+BUILTINS = {
+    "acos1": Recorded(_ES110 % 'vec4(acos(a.x))', (12, 0, 12), 10),
+    "acos3": Recorded(_ES110 % 'vec4(acos(a.xyz), 1.0)', (17, 0, 17), 15),
+    "asin1": Recorded(_ES110 % 'vec4(asin(a.x))', (13, 0, 13), 11),
+    "asin3": Recorded(_ES110 % 'vec4(asin(a.xyz), 1.0)', (18, 0, 18), 16),
+    "atan1": Recorded(_ES110 % 'vec4(atan(a.x))', (21, 0, 21), 19),
+    "atan2_1": Recorded(_ES110 % 'vec4(atan(a.x, b.x))', (26, 0, 26), 24, ps30_slack=1,
+                        why="ps_3_0: fxc writes abs r0.x, c0.x for |uniform| where the _abs modifier would do"),
+    "atan2_2": Recorded(_ES110 % 'vec4(atan(a.xy, b.xy), 0.0, 1.0)', (28, 0, 28), 26, ps30_slack=1,
+                        why="ps_3_0: fxc writes abs r0.x, c0.x for |uniform| where the _abs modifier would do"),
+    "atan2v": Recorded(_ES110 % 'vec4(atan(a.xy), 0.0, 1.0)', (22, 0, 22), 20),
+    "atan3": Recorded(_ES110 % 'vec4(atan(a.xyz), 1.0)', (23, 0, 23), 21),
+    "atan4": Recorded(_ES110 % 'atan(a)', (23, 0, 23), 21),
+    "cos1": Recorded(_ES110 % 'vec4(cos(a.x))', (13, 0, 13), 12, ps20_slack=1, ps30_slack=1,
+                        why="a sincos result is moved before it is written (sincos writes .x / .y of a temp only)"),
+    "cos4": Recorded(_ES110 % 'cos(a)', (10, 0, 10), 9),
+    "cosh4": Recorded(_V330 % 'cosh(a)', (12, 0, 12), 11),
+    "faceforward": Recorded(_ES110 % 'vec4(faceforward(a.xyz, b.xyz, b.zxy), 1.0)', (6, 0, 6), 5),
+    "mod1": Recorded(_ES110 % 'vec4(mod(a.x, b.x))', (6, 0, 6), 5),
+    "mod3": Recorded(_ES110 % 'vec4(mod(a.xyz, b.xyz), 1.0)', (9, 0, 9), 8),
+    "modlit": Recorded(_ES110 % 'vec4(mod(a.xyz, 3.0), 1.0)', (6, 0, 6), 5),
+    "refract_lit": Recorded(_ES110 % 'vec4(refract(a.xyz, b.xyz, 0.66), 1.0)', (10, 0, 10), 9),
+    "refract_uni": Recorded(_ES110 % 'vec4(refract(a.xyz, b.xyz, e), 1.0)', (14, 0, 14), 13),
+    "sign1": Recorded(_ES110 % 'vec4(sign(a.x))', (4, 0, 4), 3),
+    "sign4": Recorded(_ES110 % 'sign(a)', (4, 0, 4), 3),
+    "sin1": Recorded(_ES110 % 'vec4(sin(a.x))', (13, 0, 13), 12, ps20_slack=1, ps30_slack=1,
+                        why="a sincos result is moved before it is written (sincos writes .x / .y of a temp only)"),
+    "sin2": Recorded(_ES110 % 'vec4(sin(a.xy), 0.0, 1.0)', (12, 0, 12), 10, ps20_slack=1,
+                        why="ps_2_0: the (0, 1) literal pair is two movs (no .zy swizzle)"),
+    "sin3": Recorded(_ES110 % 'vec4(sin(a.xyz), 1.0)', (11, 0, 11), 10),
+    "sin4": Recorded(_ES110 % 'sin(a)', (10, 0, 10), 9),
+    "sincos1": Recorded(_ES110 % 'vec4(sin(a.x), cos(a.x), 0.0, 1.0)', (15, 0, 15), 13, ps20_slack=2, ps30_slack=1,
+                        why="the sincos move, and ps_2_0's .yx swizzle split into two movs"),
+    "sinh4": Recorded(_V330 % 'sinh(a)', (12, 0, 12), 11),
+    "tan1": Recorded(_ES110 % 'vec4(tan(a.x))', (14, 0, 14), 13),
+    "tan2": Recorded(_ES110 % 'vec4(tan(a.xy), 0.0, 1.0)', (16, 0, 16), 13, ps20_slack=2,
+                        why="ps_2_0: swizzle splits without arbitrary swizzles"),
+    "tan3": Recorded(_ES110 % 'vec4(tan(a.xyz), 1.0)', (24, 0, 24), 23),
+    "tanh1": Recorded(_V330 % 'vec4(tanh(a.x))', (8, 0, 8), 7),
+    "tanh4": Recorded(_V330 % 'tanh(a)', (17, 0, 17), 16),
+    "trunc1": Recorded(_V330 % 'vec4(trunc(a.x))', (6, 0, 6), 5),
+    "trunc4": Recorded(_V330 % 'trunc(a)', (6, 0, 6), 5),
+}
+
+
+@pytest.mark.parametrize("profile", ["ps_2_0", "ps_3_0"])
+@pytest.mark.parametrize("name", sorted(BUILTINS))
+def test_builtins_cost_what_microsoft_spends_on_them(name, profile):
+    _check(BUILTINS[name], profile)
+
+
 @pytest.mark.parametrize("profile", ["ps_2_0", "ps_3_0"])
 @pytest.mark.parametrize("name", sorted(FLOW))
 def test_control_flow_as_microsoft_counts_it(name, profile):
@@ -281,3 +339,44 @@ void main() {
 """
     _, result = _budget(source, "ps_3_0")
     assert result.counts.dependent_order == 6
+
+
+#: built-in -> (GLSL 3.30 expression of the vec4s a and b, range of a and b, allowed |smcheck - GPU|
+#: relative to max(1, |GPU|)): fxc's polynomials' own errors (atan 1.2e-5 rad, acos 6.8e-5 rad,
+#: cos of a vector 9.4e-5) plus llvmpipe's
+BUILTIN_VALUES = {
+    "atan": ("atan(a)", 8.0, 5e-5),
+    "atan2": ("atan(a, b)", 4.0, 5e-5),
+    "acos": ("acos(a)", 1.0, 5e-4),
+    "asin": ("asin(a)", 1.0, 5e-4),
+    "sin_vector": ("sin(a)", 20.0, 2e-4),
+    "cos_scalar": ("vec4(cos(a.x), cos(a.y), cos(a.z), cos(a.w))", 20.0, 1e-5),
+    "tan": ("tan(a)", 1.4, 2e-4),
+    "tanh": ("tanh(a)", 3.0, 1e-5),
+    "mod": ("mod(a, b)", 10.0, 1e-5),
+    "sign_trunc": ("sign(a) + trunc(b)", 5.0, 0.0),
+}
+
+
+@pytest.mark.gpu
+@pytest.mark.parametrize("name", sorted(BUILTIN_VALUES))
+def test_builtin_expansions_compute_what_the_gpu_computes(name):
+    """atan(0.5) is 0.46365 on the interpreter as on llvmpipe (the old two-term atan gave 0.46095)."""
+    import numpy as np
+
+    from smcheck.backends import interp
+    from smcheck.frontend.load import compile_source
+    from smcheck.pipeline import compile_program
+    from test_emit_glsl import LANES, draw_points
+
+    expr, spread, tolerance = BUILTIN_VALUES[name]
+    source = f"#version 330\nin vec4 a;\nin vec4 b;\nout vec4 color;\nvoid main() {{ color = {expr}; }}\n"
+    rng = np.random.default_rng(7)
+    a, b = (rng.uniform(-spread, spread, (4, LANES)).astype(np.float32) for _ in range(2))
+    a[:, 0] = 0.5
+    gpu = draw_points(source, {"a": a, "b": b})
+    program = compile_program(compile_source(source, f"{name}.frag"), "ps_3_0")
+    cpu = interp.run(program, {"a": a, "b": b}, {}, {}, quad_layout=False).colors["color0"]
+    both = np.isfinite(cpu) & np.isfinite(gpu)
+    error = np.abs(cpu - gpu)[both] / np.maximum(1.0, np.abs(gpu[both]))
+    assert both.mean() > 0.99 and error.max() <= tolerance, (error.max(), cpu[:, 0], gpu[:, 0])

@@ -31,7 +31,14 @@ from smcheck.ir.passes.util import compose, const_src, const_values, make_src, n
 
 LOG2_E = 1.4426950408889634
 LN_2 = 0.6931471805599453
+# fxc's expansions: pi and its multiples exact (fp32 rounds them to the listings' 0.159154937,
+# 6.28318548, 3.14159274, 1.57079637), the polynomial coefficients as the listings print them
+INV_TWO_PI = 0.5 / math.pi
 TWO_PI = 2.0 * math.pi
+HALF_PI = 0.5 * math.pi
+ATAN_POLY = (0.0208350997, -0.0851330012, 0.180141002, -0.330299497, 0.999866009)  # in t^2, highest first
+ACOS_POLY = (-0.0187292993, 0.0742610022, -0.212114394, 1.57072878)  # in |x|, highest first
+COS_POLY = (-2.52398507e-07, 2.47609005e-05, -0.00138883968, 0.0416666418, -0.5, 1.0)  # in y^2
 
 
 class CallLowering(Builder):
@@ -129,21 +136,47 @@ def _join(group: list[Src]) -> Src:
 
 # ---------------------------------------------------------------- built-in functions
 # Each expands a GLSL built-in into the D3D9 instructions fxc uses for it (docs/references.md section 4).
-def _per_component(L: Builder, x: Src, make: Callable[[Src], Src]) -> Src:
-    """Apply a scalar-input op (sincos) to each component and gather the results."""
-    return L.gather([make(_comp(x, i)) for i in range(x.width)])
-
-
-def _range_reduce(L: Builder, x: Src) -> Src:
-    """fxc's reduction of an angle to [-pi, pi]: mad, frc, mad."""
-    t = L.emit("mad", (x, const_src([1.0 / TWO_PI]), const_src([0.5])), x.width)
+def _range_reduce(L: Builder, x: Src, phase: float = 0.5) -> Src:
+    """fxc's reduction of an angle to [-pi, pi]: mad, frc, mad (``phase`` 0.25 shifts by pi/2)."""
+    t = L.emit("mad", (x, const_src([INV_TWO_PI]), const_src([phase])), x.width)
     f = L.emit("frc", (t,), x.width)
     return L.emit("mad", (f, const_src([TWO_PI]), const_src([-math.pi])), x.width)
 
 
 def _sincos(L: Builder, x: Src, component: int) -> Src:
-    reduced = _range_reduce(L, x)
-    return _per_component(L, reduced, lambda c: _comp(L.emit("sincos", (c,), 2), component))
+    """A scalar's cos (``component`` 0) or sin (1): one ``sincos`` of the reduced angle (sin and
+    cos of one x share it through CSE).  A vector's is fxc's polynomial (``_cos_poly``): sincos
+    is scalar only, and the listings of sin / cos of a vec2, vec3 and vec4 are nine instructions
+    whatever the width."""
+    if x.width > 1:
+        return _cos_poly(L, _range_reduce(L, x, 0.25 if component == 1 else 0.5))
+    return _comp(L.emit("sincos", (_range_reduce(L, x),), 2), component)
+
+
+def _cos_poly(L: Builder, y: Src) -> Src:
+    """cos y on [-pi, pi], fxc's even polynomial up to y^10 (max error 9.4e-5): mul, five mad."""
+    y2 = L.emit("mul", (y, y), y.width)
+    p = L.emit("mad", (y2, const_src([COS_POLY[0]]), const_src([COS_POLY[1]])), y.width)
+    for c in COS_POLY[2:]:
+        p = L.emit("mad", (y2, p, const_src([c])), y.width)
+    return p
+
+
+def _tan(L: Builder, x: Src) -> Src:
+    """sin / cos from one sincos (scalar); for a vector the sin and cos phases of fxc's polynomial,
+    side by side in one register when they fit (``mad x.xyxy, 1/2pi, (.25, .25, .5, .5)``)."""
+    if x.width == 1:
+        sc = L.emit("sincos", (_range_reduce(L, x),), 2)
+        return L.emit("mul", (L.emit("rcp", (_comp(sc, 0),), 1), _comp(sc, 1)), 1)
+    if x.width == 2:
+        both = compose(Src(Value(2), (0, 1, 0, 1)), x)
+        t = L.emit("mad", (both, const_src([INV_TWO_PI]), const_src([0.25, 0.25, 0.5, 0.5])), 4)
+        f = L.emit("frc", (t,), 4)
+        p = _cos_poly(L, L.emit("mad", (f, const_src([TWO_PI]), const_src([-math.pi])), 4))
+        sine, cosine = (compose(Src(Value(4), comps), p) for comps in ((0, 1), (2, 3)))
+    else:
+        sine, cosine = _sincos(L, x, 1), _sincos(L, x, 0)
+    return L.emit("mul", (sine, L.emit("rcp", (cosine,), x.width)), x.width)
 
 
 def _normalize(L: Builder, x: Src) -> Src:
@@ -184,14 +217,44 @@ def _smoothstep(L: Builder, e0: Src, e1: Src, x: Src) -> Src:
 
 
 def _mod(L: Builder, x: Src, y: Src) -> Src:
-    """x - y*floor(x/y) = y * frc(x/y)."""
+    """x - y * floor(x/y), as fxc writes it: the quotient, frc, add, then one mad."""
     width = _w(x, y)
-    return L.emit("mul", (L.emit("frc", (L.divide(x, y),), width), y), width)
+    floor = L.floor(L.divide(x, y))
+    return L.emit("mad", (y, negate(floor), x), width)
 
 
 def _sign(L: Builder, x: Src) -> Src:
+    """(x > 0) + (x < 0 ? -1 : -0): two cmp and an add (fxc's ``def c0, 0, 1, -0, -1``)."""
     positive = L.emit("cmp", (negate(x), const_src([0.0]), const_src([1.0])), x.width)
-    return L.emit("cmp", (x, positive, const_src([-1.0])), x.width)
+    negative = L.emit("cmp", (x, const_src([-0.0]), const_src([-1.0])), x.width)
+    return L.emit("add", (negative, positive), x.width)
+
+
+def _trunc(L: Builder, x: Src) -> Src:
+    """floor(x) + (x < 0 and x has a fraction): frc, cmp, add, cmp, add."""
+    f = L.emit("frc", (x,), x.width)
+    up = L.emit("cmp", (negate(f), const_src([0.0]), const_src([1.0])), x.width)
+    floor = L.emit("add", (negate(f), x), x.width)
+    up = L.emit("cmp", (x, const_src([0.0]), up), x.width)
+    return L.emit("add", (up, floor), x.width)
+
+
+def _sinh_cosh_tanh(kind: str) -> Callable:
+    """exp of x log2 e and of its negation, then (e - e')/2, (e + e')/2 or (e - e')/(e + e')."""
+
+    def expand(L: Builder, e: A.Call, a: list) -> Src:
+        x = a[0]
+        t = L.emit("mul", (x, const_src([LOG2_E])), x.width)
+        up, down = L.emit("exp", (t,), x.width), L.emit("exp", (negate(t),), x.width)
+        if kind == "sinh":
+            return L.emit("mul", (L.emit("add", (up, negate(down)), x.width), const_src([0.5])), x.width)
+        if kind == "cosh":
+            return L.emit("mul", (L.emit("add", (down, up), x.width), const_src([0.5])), x.width)
+        total = L.emit("add", (down, up), x.width)
+        difference = L.emit("add", (negate(down), up), x.width)
+        return L.emit("mul", (L.emit("rcp", (total,), x.width), difference), x.width)
+
+    return expand
 
 
 def _reflect(L: Builder, i: Src, n: Src) -> Src:
@@ -201,52 +264,93 @@ def _reflect(L: Builder, i: Src, n: Src) -> Src:
 
 
 def _refract(L: Builder, i: Src, n: Src, eta: Src) -> Src:
+    """fxc's refract: k = 1 - eta^2 (1 - d^2) with d = dot(n, i); where k < 0 a select zeroes k and
+    eta, so the result is 0.  A literal eta with eta^2 <= 1 makes k >= 1 - eta^2 >= 0, and fxc
+    leaves the select out (``refract(I, N, 0.66)``: 8 instructions against 12)."""
     width = _w(i, n)
     d = L.dot(n, i)
-    one_minus_d2 = L.emit("mad", (negate(d), d, const_src([1.0])), 1)
-    eta2 = L.emit("mul", (eta, eta), 1)
-    k = L.emit("mad", (negate(eta2), one_minus_d2, const_src([1.0])), 1)
-    root = _sqrt(L, k)
-    coef = L.emit("mad", (eta, d, root), 1)
-    scaled = L.emit("mul", (eta, i), width)
-    r = L.emit("mad", (negate(coef), n, scaled), width)
-    return L.emit("cmp", (k, r, const_src([0.0])), width)
+    k = L.emit("mad", (negate(d), d, const_src([1.0])), 1)
+    k = L.emit("mad", (L.emit("mul", (eta, eta), 1), negate(k), const_src([1.0])), 1)
+    eta_values = const_values(eta)
+    if eta_values is None or eta_values[0] ** 2 > 1.0:
+        real = L.emit("cmp", (k, const_src([1.0]), const_src([0.0])), 1)
+        k = L.emit("mul", (real, k), 1)
+        eta = L.emit("mul", (real, eta), 1)
+    coef = L.emit("mad", (eta, d, _sqrt(L, k)), 1)
+    return L.emit("mad", (eta, i, negate(L.emit("mul", (coef, n), width))), width)
 
 
 def _faceforward(L: Builder, n: Src, i: Src, nref: Src) -> Src:
-    d = L.dot(nref, i)
-    return L.emit("cmp", (d, negate(n), n), n.width)
+    """n + (dot(i, nref) >= 0 ? -2n : 0): dp, mul, cmp, add."""
+    d = L.dot(i, nref)
+    flipped = L.emit("cmp", (d, L.emit("mul", (n, const_src([-2.0])), n.width), const_src([0.0])), n.width)
+    return L.emit("add", (flipped, n), n.width)
 
 
-def _atan_poly(L: Builder, x: Src) -> Src:
-    """atan on [-1, 1]: x * (pi/4 + 0.273 * (1 - |x|)) (max error ~0.004 rad)."""
-    ax = L.emit("abs", (x,), x.width)
-    inner = L.emit("mad", (negate(ax), const_src([0.273]), const_src([math.pi / 4 + 0.273])), x.width)
-    return L.emit("mul", (x, inner), x.width)
+def _atan_core(L: Builder, t: Src) -> tuple[Src, Src]:
+    """``(p, p * t)``: atan t = p t for t in [0, 1], fxc's odd polynomial (max error 1.2e-5 rad)."""
+    t2 = L.emit("mul", (t, t), t.width)
+    p = L.emit("mad", (t2, const_src([ATAN_POLY[0]]), const_src([ATAN_POLY[1]])), t.width)
+    for c in ATAN_POLY[2:]:
+        p = L.emit("mad", (t2, p, const_src([c])), t.width)
+    return p, L.emit("mul", (p, t), t.width)
 
 
-def _atan(L: Builder, y: Src, x: Src | None = None) -> Src:
-    if x is None:
-        x = const_src([1.0])
-    width = _w(y, x)
-    ay, ax = L.emit("abs", (y,), y.width), L.emit("abs", (x,), x.width)
-    big, small = L.emit("max", (ax, ay), width), L.emit("min", (ax, ay), width)
-    ratio = L.emit("mul", (small, L.emit("rcp", (big,), width)), width)
-    angle = _atan_poly(L, ratio)
-    swapped = L.emit("add", (ax, negate(ay)), width)  # |x| < |y|: angle = pi/2 - angle
-    angle = L.emit("cmp", (swapped, angle, L.emit("add", (negate(angle), const_src([math.pi / 2])), width)), width)
-    angle = L.emit("cmp", (x, angle, L.emit("add", (negate(angle), const_src([math.pi])), width)), width)
-    return L.emit("cmp", (y, angle, negate(angle)), width)
+def _atan(L: Builder, y: Src) -> Src:
+    """atan y: t = min(|y|, 1) / max(|y|, 1), atan t, pi/2 - it where |y| > 1, the sign of y.
+    A scalar's 1 / max(|y|, 1) is ``cmp(|y| - 1, rcp |y|, 1)``, a vector's ``rcp max(|y|, 1)``
+    (fxc's listings for atan of a float and of a vec2 / vec3)."""
+    w = y.width
+    a = L.emit("abs", (y,), w)
+    if w == 1:
+        inverse = L.emit("cmp", (L.emit("add", (a, const_src([-1.0])), w), L.emit("rcp", (a,), w),
+                                 const_src([1.0])), w)
+    else:
+        inverse = L.emit("rcp", (L.emit("max", (a, const_src([1.0])), w),), w)
+    t = L.emit("mul", (inverse, L.emit("mov", (a,), w, sat=True)), w)
+    p, angle = _atan_core(L, t)
+    outside = L.emit("mad", (angle, const_src([-2.0]), const_src([HALF_PI])), w)
+    outside = L.emit("cmp", (L.emit("add", (negate(a), const_src([1.0])), w), const_src([0.0]), outside), w)
+    angle = L.emit("mad", (t, p, outside), w)
+    twice = L.emit("add", (angle, angle), w)
+    flip = L.emit("cmp", (L.emit("min", (y, const_src([1.0])), w), const_src([0.0]), negate(twice)), w)
+    return L.emit("add", (flip, angle), w)
 
 
-def _asin(L: Builder, x: Src) -> Src:
-    """asin x = atan2(x, sqrt(1 - x^2))."""
-    c = _sqrt(L, L.emit("mad", (negate(x), x, const_src([1.0])), x.width))
-    return _atan(L, x, c)
+def _atan2(L: Builder, y: Src, x: Src) -> Src:
+    """atan(y, x) as fxc's atan2: atan of min/max of |x|, |y|, pi/2 - it where |x| < |y|, -pi
+    where x < 0, negated where exactly one of x, y is negative (``min(x, y) < 0 <= max(x, y)``)."""
+    w = _w(y, x)
+    ax, ay = L.emit("abs", (x,), x.width), L.emit("abs", (y,), y.width)
+    inverse = L.emit("rcp", (L.emit("max", (ay, ax), w),), w)
+    small = L.emit("min", (ax, ay), w)
+    steep = L.emit("cmp", (L.emit("add", (ax, negate(ay)), w), const_src([0.0]), const_src([1.0])), w)
+    t = L.emit("mul", (inverse, small), w)
+    _, angle = _atan_core(L, t)
+    angle = L.emit("mad", (L.emit("mad", (angle, const_src([-2.0]), const_src([HALF_PI])), w), steep, angle), w)
+    angle = L.emit("add", (L.emit("cmp", (x, const_src([-0.0]), const_src([-math.pi])), x.width), angle), w)
+    twice = L.emit("add", (angle, angle), w)
+    mixed = L.emit("cmp", (L.emit("max", (y, x), w), const_src([1.0]), const_src([0.0])), w)
+    mixed = L.emit("cmp", (L.emit("min", (x, y), w), const_src([0.0]), mixed), w)
+    return L.emit("mad", (mixed, negate(twice), angle), w)
 
 
 def _acos(L: Builder, x: Src) -> Src:
-    return L.emit("add", (negate(_asin(L, x)), const_src([math.pi / 2])), x.width)
+    """fxc's acos: sqrt(1 - |x|) times a cubic in |x| (max error 6.8e-5 rad), pi - it where x < 0."""
+    a = L.emit("abs", (x,), x.width)
+    p = L.emit("mad", (a, const_src([ACOS_POLY[0]]), const_src([ACOS_POLY[1]])), x.width)
+    for c in ACOS_POLY[2:]:
+        p = L.emit("mad", (p, a, const_src([c])), x.width)
+    root = _sqrt(L, L.emit("add", (negate(a), const_src([1.0])), x.width))
+    angle = L.emit("mul", (root, p), x.width)
+    negative = L.emit("cmp", (x, const_src([0.0]), const_src([1.0])), x.width)
+    mirrored = L.emit("mad", (angle, const_src([-2.0]), const_src([math.pi])), x.width)
+    return L.emit("mad", (mirrored, negative, angle), x.width)
+
+
+def _asin(L: Builder, x: Src) -> Src:
+    """asin x = pi/2 - acos x."""
+    return L.emit("add", (negate(_acos(L, x)), const_src([HALF_PI])), x.width)
 
 
 def _texture(kind: str) -> Callable:
@@ -340,10 +444,13 @@ _BUILTINS: dict[str, Callable[[Builder, A.Call, list], RValue]] = {
     "degrees": lambda L, e, a: L.emit("mul", (a[0], const_src([180 / math.pi])), a[0].width),
     "sin": lambda L, e, a: _sincos(L, a[0], 1),
     "cos": lambda L, e, a: _sincos(L, a[0], 0),
-    "tan": lambda L, e, a: L.divide(_sincos(L, a[0], 1), _sincos(L, a[0], 0)),
+    "tan": lambda L, e, a: _tan(L, a[0]),
     "asin": lambda L, e, a: _asin(L, a[0]),
     "acos": lambda L, e, a: _acos(L, a[0]),
-    "atan": lambda L, e, a: _atan(L, a[0], a[1] if len(a) > 1 else None),
+    "atan": lambda L, e, a: _atan2(L, a[0], a[1]) if len(a) > 1 else _atan(L, a[0]),
+    "sinh": _sinh_cosh_tanh("sinh"),
+    "cosh": _sinh_cosh_tanh("cosh"),
+    "tanh": _sinh_cosh_tanh("tanh"),
     "pow": _binary("pow"),
     "exp": _scaled("exp", LOG2_E, None),
     "log": _scaled("log", None, LN_2),
@@ -355,7 +462,7 @@ _BUILTINS: dict[str, Callable[[Builder, A.Call, list], RValue]] = {
     "sign": lambda L, e, a: _sign(L, a[0]),
     "floor": lambda L, e, a: L.floor(a[0]),
     "ceil": lambda L, e, a: L.emit("add", (a[0], L.emit("frc", (negate(a[0]),), a[0].width)), a[0].width),
-    "trunc": lambda L, e, a: L.truncate(a[0]),
+    "trunc": lambda L, e, a: _trunc(L, a[0]),
     "round": lambda L, e, a: L.floor(L.emit("add", (a[0], const_src([0.5])), a[0].width)),
     "fract": _unary("frc"),
     "mod": lambda L, e, a: _mod(L, a[0], a[1]),
