@@ -5,7 +5,7 @@ ps_3_0
 // normalBumpMapSize c3
 // normalBumpMap s0
 // colorMap s1
-def c4, 10, 60, 0, 1
+def c4, -50, 60, 0, 1
 def c5, -1, 2, 0.5, 0
 defi i0, 255, 0, 0, 0
 dcl_texcoord v0.xy
@@ -23,7 +23,7 @@ max r0.w, r0.w, r1.x
 log r0.w, r0.w
 mul r0.w, c5.z, r0.w
 max r0.w, r0.w, c4.z
-lrp r1.x, r0.z, c4.x, c4.y
+mad r1.x, r0.z, c4.x, c4.y
 frc r1.y, r1.x
 add r1.x, r1.x, -r1.y
 rcp r1.y, r1.x
