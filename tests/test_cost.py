@@ -14,7 +14,7 @@ import irbuild
 from irbuild import swz
 from smcheck.ir import nodes as ir
 from smcheck.d3d9.cost import count, fits
-from smcheck.diagnostics import Span
+from smcheck.diagnostics import SmcheckError, Span
 from smcheck.d3d9.regalloc import allocate
 
 FILE = "shader.frag"
@@ -193,8 +193,9 @@ def test_lrp_and_texkill_follow_the_validator_in_ps_2_0_and_the_comment_in_ps_3_
     b.emit("texkill", x)
     b.output(b.emit("lrp", a, x, y, width=4))
     c20, c30 = count(b.program, "ps_2_0"), count(b.program, "ps_3_0")
-    assert (c20.arithmetic, c20.texture) == (2 + 1, 1)  # lrp + mov oC0
-    assert (c30.arithmetic, c30.texture) == (1 + 1 + 1, 0)  # lrp, texkill, and one more: lrp into oC0 is add + mad
+    port = 2  # the lrp reads three varyings: two are moved into temps first (input-port rule)
+    assert (c20.arithmetic, c20.texture) == (2 + 1 + port, 1)  # lrp + mov oC0
+    assert (c30.arithmetic, c30.texture) == (1 + 1 + 1 + port, 0)  # lrp, texkill, and one more: lrp into oC0 is add + mad
 
 
 def test_abs_modifier_is_free_only_in_ps_3_0():
@@ -244,7 +245,7 @@ def test_a_vec_piece_read_by_two_other_pieces_is_moved():
     x = b.emit("dp2add", swz(v, "xy"), ir.const(0.8, 0.6), 0.0, width=1)
     y = b.emit("dp2add", swz(v, "xy"), ir.const(-0.6, 0.8), 0.0, width=1)
     b.output(b.emit("vec", x, y, swz(v, "z"), width=3))
-    assert count(b.program, "ps_3_0").arithmetic == 1 + 2 * 2 + 1
+    assert count(b.program, "ps_3_0").arithmetic == 1 + 1 + 2 * 2 + 1  # + the mul's second varying, moved
 
 
 def test_const_tables_at_one_index_share_one_select_chain_and_cost_no_stores():
@@ -278,17 +279,29 @@ def test_float_constants_pack_distinct_literals_four_per_register():
     m = b.uniform("m", 3, registers=3)
     for lit in (1.0, 2.0, 3.0, 4.0, 5.0, 2.0):
         x = b.emit("mul", x, lit, width=4)
-    b.output(b.emit("add", x, swz(m, "x"), width=4))
+    b.output(b.emit("add", x, swz(m, "xyzx"), width=4))  # all three rows of the mat3 column
     c = count(b.program, "ps_2_0")
     assert (c.uniform_registers, c.literal_registers, c.float_constants) == (3, 2, 5)
 
 
-def test_frag_coord_needs_a_varying_before_ps_3_0():
+def test_frag_coord_is_vpos_in_ps_3_0_and_refused_before():
     b = Builder()
     pos = b.input("gl_FragCoord", 4, builtin="frag_coord")
-    b.output(b.emit("mul", pos, b.input("uv", 4), width=4))
-    assert count(b.program, "ps_2_0").inputs == 2
+    b.output(b.emit("mul", swz(pos, "xyxy"), b.input("uv", 4), width=4))
     assert count(b.program, "ps_3_0").inputs == 1
+    with pytest.raises(SmcheckError) as refused:
+        count(b.program, "ps_2_0")
+    assert refused.value.diagnostics[0].code == "X4502"
+
+
+def test_frag_coord_z_and_w_are_refused_in_ps_3_0():
+    """Microsoft: ``error X5631: z or w components of vPos register are not available``."""
+    b = Builder()
+    pos = b.input("gl_FragCoord", 4, builtin="frag_coord")
+    b.output(b.emit("mul", swz(pos, "zzzz"), b.input("uv", 4), width=4))
+    with pytest.raises(SmcheckError) as refused:
+        count(b.program, "ps_3_0")
+    assert refused.value.diagnostics[0].code == "X5631"
 
 
 def test_ps_2_0_slot_limits_are_reported():

@@ -237,7 +237,7 @@ def test_read_ports_move_the_second_input_and_constant_into_temps():
         assert len({r for r in regs if r[0] == "t"}) <= 1, line
         assert len({r for r in regs if r[0] == "c"}) <= 1, line
     assert "mov r1.xy, c0" in text  # the second constant register goes through a temp ...
-    assert "input port" in text and legalisation_slots(text) == 1  # ... which cost.py charges; t1 it does not
+    assert "input port" not in text and legalisation_slots(text) == 0  # ... both of which cost.py charges
     # the computed coordinate is moved nowhere: it is already a plain r#
     assert "texld coordinate" not in text
 

@@ -110,6 +110,7 @@ def count(program: ir.Program, profile: Profile | str) -> Counts:
     """Count ``program`` against ``profile`` (a :class:`Profile` or a profile name)."""
     if isinstance(profile, str):
         profile = get_profile(profile)
+    _refuse_missing_registers(program, profile)
     producers = producer_map(program.body)
     slots = _SlotCounter(program, profile, producers)
     static = slots.block(program.body, depth=0, loop_depth=0, top=True)
@@ -120,7 +121,7 @@ def count(program: ir.Program, profile: Profile | str) -> Counts:
     counts.flow_nesting, counts.loop_nesting = slots.max_depth, slots.max_loop_depth
     counts.executed_max = slots.executed(program.body)
     counts.temps = allocate(program, profile.limits.texture_write_full).registers
-    _count_registers(program, profile, counts, slots.used_ops)
+    _count_registers(program, profile, counts, slots)
     counts.dependent_reads = dependent_reads(program, profile, producers)
     counts.dependent_order = max((r.order for r in counts.dependent_reads), default=0)
     return counts
@@ -180,7 +181,9 @@ class _SlotCounter:
         self.output_free = profile.cost("output").slots == 0
         self.to_output = {i.args[0].ref for i in ir.instructions(program.body) if i.op == "output" and i.args}
         self.abs_paid: set[int] = set()
+        self.inputs_copied: set[str] = set()  # varyings moved into a temp by the input-port rule
         self.indexes_paid: set[int] = set()
+        self.index_positions: list[int] = []  # array lengths a run-time index is compared with
         self.select_chains: dict[tuple[int, int], int] = {}  # (id(index), length) -> components selected
         self.const_tables = _constant_tables(program.body)
         self.program_uniforms = program.uniforms
@@ -219,7 +222,8 @@ class _SlotCounter:
             pass  # folded into the if_comp / break_comp that reads it
         else:
             slots.add(self.profile.cost(inst.op), self._multiplicity(inst))
-        slots.add(self.profile.cost("copy"), self._copies(inst) + self._constant_port_copies(inst))
+        slots.add(self.profile.cost("copy"), self._copies(inst) + self._constant_port_copies(inst)
+                  + self._input_port_copies(inst))
         slots.add(self.profile.cost("abs"), self._abs_instructions(inst.args))
         slots.add(self.profile.cost("cmp"), self._dynamic_index_selects(inst))
         feature = OPS[inst.op].feature
@@ -411,6 +415,7 @@ class _SlotCounter:
         selects = length
         if id(index.ref) not in self.indexes_paid:
             self.indexes_paid.add(id(index.ref))
+            self.index_positions.append(length)
             selects += math.ceil(length / 4) + 1
         return selects
 
@@ -432,6 +437,26 @@ class _SlotCounter:
             if producer is not None and producer.op == "uniform":
                 registers.add((producer.attrs.get("name"), producer.attrs.get("register"), id(producer)))
         return 1 if len(registers) >= 2 else 0
+
+    def _input_port_copies(self, inst: ir.Inst) -> int:
+        """The ``mov``s that let an arithmetic instruction read at most one t# / v# register.
+
+        fxc never lets one instruction read two different varyings: ``distance(a, b)`` of two
+        is ``mov r0.xyz, t0`` then ``add r0.xyz, r0, -t1``, and so are ``reflect``, ``refract``,
+        ``faceforward`` and ``mod`` of two, in ps_2_0 and ps_3_0 alike (no instruction of the
+        listings in tests/golden/refcompile reads two).  A varying copied once is read from its
+        copy afterwards (``reflect``: ``dp3 r0.w, r0, t1`` then ``mad r0.xyz, t1, -r0.w, r0``).
+        """
+        if OPS[inst.op].budget != "alu":
+            return 0
+        names = []
+        for src in inst.args:
+            producer = self.producers.get(src.ref) if isinstance(src.ref, ir.Value) else None
+            if producer is not None and producer.op == "input":
+                names.append(producer.attrs.get("name"))
+        direct = [n for n in dict.fromkeys(names) if n not in self.inputs_copied]
+        self.inputs_copied.update(direct[1:])  # the first one read stays in its register
+        return max(0, len(direct) - 1)
 
     def _computed(self, src: ir.Src) -> bool:
         """True if an instruction of its own wrote this value, so it can target any register."""
@@ -647,18 +672,197 @@ def _trip_bound(loop: ir.Loop, profile: Profile) -> int | None:
 
 
 # ---------------------------------------------------------------- registers
-def _count_registers(program: ir.Program, profile: Profile, counts: Counts, used_ops: set[str]) -> None:
+def _count_registers(program: ir.Program, profile: Profile, counts: Counts, slots: _SlotCounter) -> None:
     insts = list(ir.instructions(program.body))
-    uniforms = {i.attrs.get("name") for i in insts if i.op == "uniform"}
-    counts.uniform_registers = sum(
-        program.uniforms[name].registers if name in program.uniforms else 1 for name in uniforms
-    )
-    literals = {v for src in _all_sources(program.body) if isinstance(src.ref, ir.Const) for v in _read_values(src)}
-    counts.literal_registers = math.ceil(len(literals) / 4)
-    extra = sum(profile.cost(op).constants for op in used_ops)
+    counts.uniform_registers = uniform_registers(program, _loop_count_uniforms(insts, slots.hardware_counted))
+    groups = literal_groups(program.body) + _index_position_groups(slots.index_positions)
+    counts.literal_registers = len(pack_literals(groups, profile.limits.arbitrary_swizzle))
+    extra = sum(profile.cost(op).constants for op in slots.used_ops)
     counts.float_constants = counts.uniform_registers + counts.literal_registers + extra
     counts.inputs = _input_registers(insts, program, profile)
     counts.samplers = len({i.attrs.get("sampler") for i in insts if i.op in TEXTURE_OPS})
+
+
+def _loop_count_uniforms(insts: list[ir.Inst], hardware_counted: set[int]) -> set[str]:
+    """Uniforms read only as the count of a ``rep i#``: an integer register, no c# (``lightCount
+    i0`` in v330_forward_lights' listing)."""
+    readers: dict[int, list[ir.Inst]] = {}
+    for inst in insts:
+        for src in inst.args:
+            readers.setdefault(id(src.ref), []).append(inst)
+    only_counts: dict[str, bool] = {}
+    for inst in insts:
+        if inst.op == "uniform" and inst.result is not None:
+            uses = readers.get(id(inst.result), [])
+            name = inst.attrs.get("name")
+            counted = bool(uses) and all(id(use) in hardware_counted for use in uses)
+            only_counts[name] = only_counts.get(name, True) and counted
+    return {name for name, counted in only_counts.items() if counted}
+
+
+def _index_position_groups(lengths: list[int]) -> list[list[tuple[float, ...]]]:
+    """The literals of the select chains of ``_dynamic_index_selects``: the index minus 0, 1, 2, 3
+    (then 4-7, ...) in one ``add`` per four positions (``def c6, -0, -1, -2, -3`` / ``def c7, -4, -5,
+    -6, 1`` for the 7-element tables of v330_pom_soft_shadow)."""
+    return [[tuple(-float(k) for k in range(start, min(start + 4, length)))]
+            for length in lengths for start in range(0, length, 4)]
+
+
+def uniform_registers(program: ir.Program, integer: set[str] = frozenset()) -> int:
+    """The c# registers fxc allocates for the uniforms the program reads (``integer``: those that
+    live in i# registers instead).
+
+    Every uniform takes whole registers (a float one, a struct member one each: ``lights c0 48``
+    for 16 structs of vec3, float, vec3).  An array read only at constant indices is allocated up
+    to its last element read (``uniform vec4 a[8]`` read as a[2] and a[5]: ``a c0 6``); read at a
+    run-time index it takes all its registers.  A matrix is stored by rows, and only the rows up to
+    the last component read are allocated: ``(uvTransform * vec4(uv, 0, 1)).xy`` of a mat4 is
+    ``uvTransform c3 2`` (v110_matrix_ops), a column ``m[1]`` of a mat4 reads all four rows.
+    """
+    read = _components_read(program.body)
+    extent: dict[str, int] = {}
+    for inst in ir.instructions(program.body):
+        name = inst.attrs.get("name") if inst.op == "uniform" else None
+        if name is None or name in integer:
+            continue
+        extent[name] = max(extent.get(name, 0), _registers_read(inst, program.uniforms.get(name), read))
+    return sum(extent.values())
+
+
+def _registers_read(inst: ir.Inst, info: ir.UniformInfo | None, read: dict[int, set[int]]) -> int:
+    """How many registers of its uniform a ``uniform`` read needs allocated (from the first)."""
+    if info is None:
+        return 1
+    if info.array:
+        if inst.args:  # a run-time index: the whole array
+            return info.registers
+        stride = max(1, info.registers // info.array)
+        return (int(inst.attrs.get("register", 0)) // stride + 1) * stride
+    if info.registers > 1 and info.width == info.registers:  # a square matrix: rows read
+        return max(read.get(id(inst.result), {info.width - 1})) + 1
+    return info.registers
+
+
+def _components_read(body: ir.Block) -> dict[int, set[int]]:
+    """id(Value) -> the components that reach a use: a componentwise op passes on only the
+    components its own readers use (``add %3, %6`` read as ``.xy`` reads ``%3.xy``)."""
+    insts = list(ir.instructions(body))
+    read: dict[int, set[int]] = {}
+    conditions = [item.cond for item in ir.walk(body) if isinstance(item, ir.If)]
+    for src in conditions:
+        if isinstance(src.ref, ir.Value):
+            read.setdefault(id(src.ref), set()).update(src.components)
+    for _ in range(4):  # loops carry uses backwards: a few sweeps settle them
+        before = {k: set(v) for k, v in read.items()}
+        for inst in reversed(insts):
+            used = read.get(id(inst.result)) if inst.result is not None else None
+            passes_on = OPS[inst.op].encoding == "componentwise" and used is not None
+            for src in inst.args:
+                if not isinstance(src.ref, ir.Value):
+                    continue
+                comps = src.components
+                wanted = {comps[c] for c in used if c < len(comps)} if passes_on and src.width > 1 else set(comps)
+                read.setdefault(id(src.ref), set()).update(wanted)
+        if read == before:
+            break
+    return read
+
+
+#: ps_2_0 / ps_2_b source swizzles (M-swz) a vector literal can be read through
+_FIXED_SWIZZLES = ((0, 1, 2, 3), (1, 2, 0, 3), (2, 0, 1, 3), (3, 2, 1, 0))
+
+
+def literal_groups(body: ir.Block) -> list[list[tuple[float, ...]]]:
+    """The literal operands of each instruction (and If condition), as the value tuples it reads.
+
+    One instruction reads one c# register (a second one costs a ``mov``, see
+    ``_constant_port_copies``), so the literals of an instruction are packed together.
+    """
+    groups = []
+    for item in ir.walk(body):
+        srcs = item.args if isinstance(item, ir.Inst) else ((item.cond,) if isinstance(item, ir.If) else ())
+        operands = [tuple(_read_values(s)) for s in srcs if isinstance(s.ref, ir.Const)]
+        if operands:
+            groups.append(operands)
+    return groups
+
+
+def pack_literals(groups: list[list[tuple[float, ...]]], arbitrary_swizzle: bool) -> list[list[float | None]]:
+    """fxc's ``def`` registers for the literal operands ``groups`` (one list per instruction).
+
+    As its listings show: the operands of one instruction share a register; a register holds
+    four values and serves every later instruction whose values it has (``def c0, -1, 1,
+    0.0208350997, -0.0851330012`` serves six instructions of atan), else the instruction's new
+    values go into the first register with room for all of them; an operand may read its values
+    negated (``-c0.y`` for -0.5 beside 0.5), but 0 and -0 are different values (``def c0, 0, 1,
+    -0, -1`` of sign); without arbitrary swizzles (ps_2_0) a vector literal sits in the order of
+    one of the four fixed swizzles, so ``(1.5, 2.5, 3.5, 4.5)`` and ``(2.5, 1.5, 4.5, 3.5)`` take
+    a register each, where ps_3_0 reads the second as ``c0.yxwz``.
+    """
+    registers: list[list[float | None]] = []
+    for operands in groups:
+        if _place_all([None] * 4, operands, arbitrary_swizzle) is None:  # too many values for one
+            for values in operands:  # register: each operand on its own (and a mov, mov r0, c0)
+                _pack_group(registers, [values], arbitrary_swizzle)
+        else:
+            _pack_group(registers, operands, arbitrary_swizzle)
+    return registers
+
+
+def _pack_group(registers: list[list[float | None]], operands: list[tuple[float, ...]], arbitrary: bool) -> None:
+    for register in registers:
+        placed = _place_all(register, operands, arbitrary)
+        if placed is not None:
+            register[:] = placed
+            return
+    registers.append(_place_all([None] * 4, operands, arbitrary))
+
+
+def _place_all(register: list, operands: list[tuple[float, ...]], arbitrary: bool) -> list | None:
+    slots = list(register)
+    for values in sorted(operands, key=lambda v: -len(set(v))):
+        slots = _place(slots, values, arbitrary)
+        if slots is None:
+            return None
+    return slots
+
+
+def _place(slots: list, values: tuple[float, ...], arbitrary: bool) -> list | None:
+    """``slots`` with ``values`` (else all of them negated) readable through one source swizzle."""
+    for wanted in (list(values), [-v for v in values]):
+        if len({_bits(v) for v in wanted}) == 1 or arbitrary:
+            placed = _place_anywhere(slots, list(dict.fromkeys(wanted)))
+        else:
+            placed = next((p for p in (_place_at(slots, wanted, sw) for sw in _FIXED_SWIZZLES) if p), None)
+        if placed is not None:
+            return placed
+    return None
+
+
+def _place_anywhere(slots: list, values: list[float]) -> list | None:
+    out = list(slots)
+    for v in values:
+        if any(s is not None and _bits(s) == _bits(v) for s in out):
+            continue
+        if None not in out:
+            return None
+        out[out.index(None)] = v
+    return out
+
+
+def _place_at(slots: list, values: list[float], swizzle: tuple[int, ...]) -> list | None:
+    out = list(slots)
+    for v, at in zip(values, swizzle):
+        if out[at] is None:
+            out[at] = v
+        elif _bits(out[at]) != _bits(v):
+            return None
+    return out
+
+
+def _bits(v: float) -> tuple[float, bool]:
+    """A literal's identity: its value and its sign bit (fxc keeps 0 and -0 apart)."""
+    return (v, math.copysign(1.0, v) < 0)
 
 
 def _all_sources(body: ir.Block) -> Iterable[ir.Src]:
@@ -674,16 +878,42 @@ def _read_values(src: ir.Src) -> Iterable[float]:
     return (values[c] for c in src.components) if src.swizzle is not None else values
 
 
+#: built-in inputs that live in a register of their own: (the profile fact, Microsoft's semantic)
+POSITION_REGISTERS = {"frag_coord": ("vpos", "VPOS"), "front_facing": ("vface", "VFACE")}
+
+
 def _input_registers(insts: list[ir.Inst], program: ir.Program, profile: Profile) -> int:
-    """Distinct varyings read; gl_FragCoord / gl_FrontFacing need their own varying before ps_3_0."""
+    """Distinct varyings read (t0-t7 / v0-v9); vPos and vFace are registers of their own."""
     names = {i.attrs.get("name") for i in insts if i.op == "input"}
-    total = 0
-    for name in names:
-        info = program.inputs.get(name)
-        if info is not None and info.builtin is not None and profile.limits.position_inputs:
-            continue  # vPos / vFace are registers of their own
-        total += 1
-    return total
+    builtins = {name: program.inputs[name].builtin for name in names if name in program.inputs}
+    return sum(1 for name in names if builtins.get(name) not in POSITION_REGISTERS)
+
+
+def _refuse_missing_registers(program: ir.Program, profile: Profile) -> None:
+    """gl_FragCoord / gl_FrontFacing in a profile without vPos / vFace: Microsoft's X4502; and
+    gl_FragCoord.z / .w where vPos has only .xy (ps_3_0): X5631.
+
+    fxc refuses the semantic itself (``error X4502: invalid ps_2_0 input semantic 'VPOS'``, and
+    'VFACE'; ps_2_a and ps_2_b alike): there is no register to read, and smcheck invents no
+    varying for it.  ps_3_0's vPos holds the window position's x and y only (``error X5631: z or
+    w components of vPos register are not available in this shader version``).  The error points
+    at the first read.
+    """
+    read = None
+    for inst in ir.instructions(program.body):
+        info = program.inputs.get(inst.attrs.get("name")) if inst.op == "input" else None
+        fact, semantic = POSITION_REGISTERS.get(info.builtin if info is not None else None, (None, None))
+        if fact is None:
+            continue
+        if not getattr(profile.limits, fact):
+            variable = {"VPOS": "gl_FragCoord", "VFACE": "gl_FrontFacing"}[semantic]
+            raise SmcheckError.at(inst.span, f"invalid {profile.name} input semantic '{semantic}': {variable} needs "
+                                  f"the {semantic[0].lower()}{semantic[1:].capitalize()} register, which only "
+                                  "ps_3_0 has (X4502)", code="X4502")
+        read = _components_read(program.body) if read is None else read
+        if semantic == "VPOS" and not profile.limits.vpos_zw and read.get(id(inst.result), set()) & {2, 3}:
+            raise SmcheckError.at(inst.span, f"gl_FragCoord.z and .w are not available in {profile.name}: its vPos "
+                                  "register holds the window x and y only (X5631)", code="X5631")
 
 
 # ---------------------------------------------------------------- dependent reads

@@ -428,6 +428,7 @@ class _Emitter:
         self.depth = 0
         self.loops = 0
         self.abs_done: set = set()
+        self.inputs_moved: set[str] = set()  # t# / v# the input-port rule copied (cost.py charges each once)
         self.position = 0
         self.rep_counts: list[int] = []
         self.saved: list[str] = []  # charged copies the listing did not need (1 slot each)
@@ -789,7 +790,9 @@ class _Emitter:
                     seen_c = s.reg
             elif s.file in ("t", "v"):
                 if seen_in is not None and s.reg != seen_in:
-                    s = self.materialize(s, layout, "input port")
+                    why = "input port" if s.reg in self.inputs_moved else None  # a copy not reused
+                    self.inputs_moved.add(s.reg)
+                    s = self.materialize(s, layout, why)
                 else:
                     seen_in = s.reg
             out.append(s)

@@ -80,7 +80,9 @@ class Limits:
     loop_nesting: int
     gradients: bool
     texldl: bool
-    position_inputs: bool
+    vpos: bool  # the vPos register (gl_FragCoord); without it Microsoft refuses, X4502
+    vface: bool  # the vFace register (gl_FrontFacing); likewise
+    vpos_zw: bool  # gl_FragCoord.z / .w in vPos (ps_3_0's has .xy only: X5631)
     texture_write_full: bool
     arbitrary_swizzle: bool  # any source swizzle (else only .xyzw, .yzxw, .zxyw, .wzyx, replicates)
 

@@ -11,5 +11,4 @@ mov r1.xy, c0
 mad r0.xy, r0, c1, r1
 texld r0, r0, s0
 mov oC0, r0
-// smcheck: 5 slots (1 texture, 4 arithmetic)
-// emit_asm: 1 legalisation slots not in that count (1 input port)
+// smcheck: 6 slots (1 texture, 5 arithmetic)

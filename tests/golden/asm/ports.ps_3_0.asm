@@ -10,5 +10,4 @@ mad r0.xy, v0.xy, c0.xy, r1.xy
 mov r1.xy, c0.xy
 mad r0.xy, r0.xy, c1.xy, r1.xy
 texld oC0, r0.xy, s0
-// smcheck: 4 slots (1 texture, 3 arithmetic)
-// emit_asm: 1 legalisation slots not in that count (1 input port)
+// smcheck: 5 slots (1 texture, 4 arithmetic)
