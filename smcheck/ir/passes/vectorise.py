@@ -24,7 +24,7 @@ from __future__ import annotations
 from smcheck.ir import nodes as ir
 from smcheck.ir.nodes import Block, If, Inst, Loop, Src, Value
 from smcheck.ir.ops import OPS
-from smcheck.ir.passes.util import PassContext, blocks, const_src, const_values, new_inst, substitute, widen
+from smcheck.ir.passes.util import PassContext, blocks, compose, const_src, const_values, new_inst, substitute, widen
 
 NAME = "vectorise"
 WINDOW = 48  # how far ahead a partner is looked for
@@ -36,7 +36,7 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
     mapping: dict[Value, Src] = {}
     for block in blocks(program.body):
         _pack_block(block, mapping)
-    return substitute(program, mapping)
+    return substitute(program, mapping) or bool(mapping)  # a mapping is a packing made
 
 
 def _pack_block(block: Block, mapping: dict[Value, Src]) -> None:
@@ -46,11 +46,15 @@ def _pack_block(block: Block, mapping: dict[Value, Src]) -> None:
     while i < len(items):
         first = items[i]
         if _candidate(first):
+            _read_packed(first, mapping)
             olds = stands_for.get(first.result, {first.result})
             for j in range(i + 1, min(len(items), i + 1 + WINDOW)):
                 second = items[j]
-                if not _candidate(second) or second.op != first.op or _reads([second], olds | {first.result}):
-                    continue  # not a partner, or depends on the first
+                if not _candidate(second) or second.op != first.op:
+                    continue
+                _read_packed(second, mapping)
+                if _reads([second], olds | {first.result}):
+                    continue  # depends on the first
                 between = items[i + 1:j]
                 late = not _reads(between, olds | {first.result})  # the first can wait for the second
                 early = not late and not _defines(between, {a.ref for a in second.args})  # or the reverse
@@ -59,6 +63,8 @@ def _pack_block(block: Block, mapping: dict[Value, Src]) -> None:
                     wa = first.result.width
                     for old in olds:
                         mapping[old] = _shift(mapping.get(old, Src(first.result)), packed.result, 0)
+                    if first.result not in olds:  # an earlier packing's result, read by _read_packed
+                        mapping[first.result] = Src(packed.result, tuple(range(wa)))
                     mapping[second.result] = Src(packed.result, tuple(range(wa, packed.result.width)))
                     stands_for[packed.result] = olds | stands_for.get(second.result, {second.result})
                     if late:
@@ -71,6 +77,25 @@ def _pack_block(block: Block, mapping: dict[Value, Src]) -> None:
                         i -= 1  # the packed instruction may take a third partner
                     break
         i += 1
+
+
+def _read_packed(inst: Inst, mapping: dict[Value, Src]) -> None:
+    """``inst`` reads the packed results instead of the values they replaced, so that two
+    instructions reading two packed neighbours (the four scalar smoothsteps' ``mul_sat`` after
+    their ``add`` was packed) read one Value and can pack in turn.  Selects do not chain: fxc
+    leaves the flag selects of an if-converted early return scalar (return_in_counted_march in
+    tests/test_msvc_behaviours.py: 27 slots, 18 if they chained)."""
+    if inst.op == "cmp":
+        return
+    args = tuple(_resolve(a, mapping) for a in inst.args)
+    if args != inst.args:
+        inst.args = args
+
+
+def _resolve(src: Src, mapping: dict[Value, Src]) -> Src:
+    while isinstance(src.ref, Value) and src.ref in mapping:
+        src = compose(src, mapping[src.ref])
+    return src
 
 
 def _shift(src: Src, packed: Value, offset: int) -> Src:
