@@ -119,12 +119,19 @@ def _select_peepholes(program: ir.Program) -> bool:
 
         %2 = cmp %1, 1.0, 0.0 ; %3 = add 1.0, -%2    ->   %3 = cmp %1, 0.0, 1.0
         %2 = cmp %1, 0.0, 1.0 ; %4 = mul %x, %2      ->   %4 = cmp %1, 0.0, %x
+        %2 = cmp %1, 1.0, 0.0 ; %4:3 = mul %2, %t.xyz  ->   %4:3 = cmp %1.xxx, %t.xyz, 0.0
 
     (steep parallax's ``searching *= 1.0 - step(height, surface)``: fxc's listing has one ``cmp``
-    per step.)  The select must be read only by that instruction.
+    per step; glowBlurPostProcess's ``choice * base + (1.0 - choice) * texel`` with ``choice =
+    step(...)``: ``cmp r1.yzw, r1.x, c4.x, r2.wzyx`` for the second product.)  Each rewrite
+    replaces one instruction by one, and the select dies when it was its last reader.  A
+    product an ``add`` reads keeps its ``mul`` while the select has other readers: madfuse makes
+    the pair one ``mad`` (fxc's ``mad r0.xyz, r0, r1.x, r1.wzyx``), where a select would need
+    its own ``add``.
     """
     counts = use_counts(program)
     defs = definitions(program)
+    add_read = {src.ref for inst in ir.instructions(program.body) if inst.op == "add" for src in inst.args}
     changed = False
     for inst in ir.instructions(program.body):
         if inst.op not in ("add", "mul") or inst.sat or inst.result is None:
@@ -132,22 +139,24 @@ def _select_peepholes(program: ir.Program) -> bool:
         for pos in (0, 1):
             sel_src, other = inst.args[pos], inst.args[1 - pos]
             sel = defs.get(sel_src.ref) if isinstance(sel_src.ref, Value) else None
-            if (sel is None or sel.op != "cmp" or sel.sat or sel_src.abs or counts.get(sel.result, 0) != 1
-                    or sel.result.width != 1 or inst.result.width != 1):
+            if (sel is None or sel.op != "cmp" or sel.sat or sel_src.abs or counts.get(sel.result, 0) < 1
+                    or sel.result.width != 1 or len(set(sel_src.components)) != 1):
                 continue
             arms = [const_values(a) for a in sel.args[1:]]
             if any(v is None or len(set(v)) != 1 for v in arms):
                 continue
             a, b = (v[0] for v in arms)
+            width = inst.result.width
             if inst.op == "add" and sel_src.neg and const_values(other) is not None and len(set(const_values(other))) == 1:
                 k = const_values(other)[0]
-                inst.op, inst.args = "cmp", (sel.args[0], const_src([k - a]), const_src([k - b]))
-            elif inst.op == "mul" and not sel_src.neg and {a, b} <= {0.0, 1.0}:
-                pick = lambda v: other if v == 1.0 else const_src([0.0])
-                inst.op, inst.args = "cmp", (sel.args[0], pick(a), pick(b))
+                inst.op, inst.args = "cmp", (widen(sel.args[0], width), const_src([k - a]), const_src([k - b]))
+            elif (inst.op == "mul" and not sel_src.neg and {a, b} <= {0.0, 1.0}
+                  and (counts[sel.result] == 1 or inst.result not in add_read)):
+                pick = lambda v: widen(other, width) if v == 1.0 else const_src([0.0])
+                inst.op, inst.args = "cmp", (widen(sel.args[0], width), pick(a), pick(b))
             else:
                 continue
-            counts[sel.result] = 0
+            counts[sel.result] -= 1
             changed = True
             break
     return changed
