@@ -20,6 +20,13 @@
 
       %3:1 = rcp %2.x ; ... ; %6:2 = rcp %2   ->   %3:2 = rcp %2 ; ... (uses of %6 read %3)
 
+* **literal multiples combined** (:func:`combine_literal_multiples`): sums of literal multiples
+  of the same values are one multiple each, so an unrolled ``offset += step`` read as ``uv +
+  offset`` is one ``mad`` per copy (fxc: ``mad r2.xy, r0.wzyx, c3.x, r1``, k a literal), and
+  ``(uv - 3 step) + 3 step`` is ``uv``::
+
+      %3 = add %2, %2 ; %4 = add %3, %2 ; %5 = add %1, %4   ->   %5 = mad %2, 3.0, %1
+
 * **floor of a whole number** (:func:`drop_whole_fractions`): ``frc`` of a value that is
   always a whole number is 0, so ``floor(float(i))`` of a loop counter (a local every store of
   which writes a whole number) costs nothing, as in fxc's ``rep`` loops::
@@ -35,6 +42,7 @@ from __future__ import annotations
 from smcheck.ir import nodes as ir
 from smcheck.ir.nodes import Block, Const, If, Inst, Local, Loop, Src, Value
 from smcheck.ir.ops import OPS
+from smcheck.ir.passes import dce
 from smcheck.ir.passes.util import (
     PassContext,
     blocks,
@@ -45,6 +53,7 @@ from smcheck.ir.passes.util import (
     negate,
     new_inst,
     same_src,
+    src_key,
     substitute,
     widen,
 )
@@ -56,6 +65,9 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
     changed = mix_with_literal(program)
     changed |= drop_whole_fractions(program)
     changed |= share_scalar_components(program)
+    if combine_literal_multiples(program):
+        dce.run(program, ctx)  # the chains no longer read go before madfuse counts readers
+        changed = True
     return narrow_scalar_ops(program) or changed
 
 
@@ -277,3 +289,129 @@ def _floor_or_ceil(add: Inst, defs: dict) -> bool:
         if same_src(inner, x if f.neg else negate(x)):
             return True
     return False
+
+
+# ---------------------------------------------------------------- literal multiples
+_LINEAR_TERMS = 3  # a form with more terms is left as it is (each term costs an instruction)
+
+
+def combine_literal_multiples(program: ir.Program) -> bool:
+    """An ``add`` / ``mad`` that sums literal multiples of one value twice (``s + s``, ``(uv - 3 s)
+    + s``), and whose value is ``a + k b`` (or ``k b``, or ``a``) of values ``a``, ``b`` with a
+    literal ``k`` once they are combined, becomes that one ``mad`` / ``mul`` (or a read of ``a``).
+
+    Measured (d3dcompiler_47): babylon's glowBlurPostProcess (``texelOffset += texelStep`` over 7
+    unrolled taps from ``start = vUV - 3.0 * texelStep``) is one ``mad`` per tap and the middle tap
+    reads ``t0`` itself; three's outline blur (``vUv +/- uvOffset``, ``uvOffset += delta``) is one
+    ``mad`` per sample with k = 0.25 .. 1 (``delta`` = ``.../4.0``).  Each rewrite replaces one
+    instruction by at most one; the chains it no longer reads die.
+    """
+    defs = definitions(program)
+    forms: dict[Value, dict | None] = {}
+    mapping: dict[Value, Src] = {}
+    changed = False
+    for inst in ir.instructions(program.body):
+        if inst.op not in ("add", "mul", "mad") or inst.sat or inst.result is None or inst.partial:
+            continue
+        parts = _parts(inst, defs, forms)
+        form = _sum(*parts) if parts is not None else None
+        if form is None or len(form) == sum(len(p) for p in parts):
+            continue  # nothing to combine: the instruction stays as written
+        rebuilt = _from_form(form)
+        if rebuilt is None:
+            continue
+        if isinstance(rebuilt, Src):
+            mapping[inst.result] = rebuilt
+        elif (rebuilt[0], [src_key(a) for a in rebuilt[1]]) != (inst.op, [src_key(a) for a in inst.args]):
+            inst.op, inst.args = rebuilt
+        else:
+            continue
+        forms.clear()
+        defs = definitions(program)
+        changed = True
+    return substitute(program, mapping) or changed
+
+
+def _literal_factor(src: Src) -> float | None:
+    """A literal that multiplies every component alike and sums exactly with others like it (a
+    multiple of 1/4096: ``x * (1/0.3)`` stays a term, so ``x - 0.3 * floor(x / 0.3)`` is not
+    turned into a rounded ``0.3 * frc(x / 0.3)``)."""
+    values = const_values(src) if _program_literal(src) else None
+    if not values or len(set(values)) != 1:
+        return None
+    factor = values[0]
+    return factor if (factor * 4096.0).is_integer() and abs(factor) < 65536.0 else None
+
+
+def _linear_form(src: Src, defs: dict, forms: dict) -> dict | None:
+    """``src`` as {term key: (term Src, literal factor)}; a term is a Src that is not itself a
+    literal multiple (an input, a texel, a product of two values, ...)."""
+    if isinstance(src.ref, Const) or src.abs or src.swizzle not in (None, tuple(range(src.ref.width))):
+        return None if isinstance(src.ref, Const) else _term(src)
+    inst = defs.get(src.ref)
+    if src.ref not in forms:
+        forms[src.ref] = _inst_form(inst, defs, forms) if inst is not None else None
+    inner = forms[src.ref]
+    if inner is None:
+        return _term(src)
+    sign = -1.0 if src.neg else 1.0
+    return {k: (t, sign * f) for k, (t, f) in inner.items()}
+
+
+def _term(src: Src) -> dict:
+    plain = Src(src.ref, src.swizzle, False, src.abs)
+    return {src_key(plain): (plain, -1.0 if src.neg else 1.0)}
+
+
+def _inst_form(inst: Inst, defs: dict, forms: dict) -> dict | None:
+    parts = _parts(inst, defs, forms)
+    return None if parts is None else _sum(*parts)
+
+
+def _parts(inst: Inst, defs: dict, forms: dict) -> list | None:
+    """The forms an ``add`` / ``mul`` / ``mad`` sums (a ``mul``: one), else None."""
+    if inst.sat or inst.partial or inst.op not in ("add", "mul", "mad"):
+        return None
+    width = inst.result.width
+    if any(a.width != width and not isinstance(a.ref, Const) for a in inst.args):
+        return None  # a scalar value spread over the components: not a term of this width
+    if inst.op == "add":
+        return [_linear_form(a, defs, forms) for a in inst.args]
+    scaled = _scaled(inst.args[0], inst.args[1], defs, forms)
+    if inst.op == "mul" or scaled is None:
+        return [scaled]
+    return [scaled, _linear_form(inst.args[2], defs, forms)]
+
+
+def _scaled(a: Src, b: Src, defs: dict, forms: dict) -> dict | None:
+    for value, factor in ((a, _literal_factor(b)), (b, _literal_factor(a))):
+        form = _linear_form(value, defs, forms) if factor is not None else None
+        if form is not None:
+            return {k: (t, f * factor) for k, (t, f) in form.items()}
+    return None
+
+
+def _sum(*parts: dict | None) -> dict | None:
+    if any(p is None for p in parts):
+        return None
+    total: dict = {}
+    for part in parts:
+        for key, (term, factor) in part.items():
+            total[key] = (term, total.get(key, (term, 0.0))[1] + factor)
+    total = {k: v for k, v in total.items() if v[1] != 0.0}
+    return total if 0 < len(total) <= _LINEAR_TERMS else None
+
+
+def _from_form(form: dict):
+    """The Src or ``(op, args)`` computing ``form`` in one instruction, else None."""
+    terms = sorted(form.values(), key=lambda tf: abs(tf[1]) != 1.0)
+    signed = [t if f > 0 else negate(t) for t, f in terms]
+    if len(terms) == 1:
+        term, factor = terms[0]
+        return signed[0] if abs(factor) == 1.0 else ("mul", (term, const_src([factor])))
+    if len(terms) != 2 or abs(terms[0][1]) != 1.0:
+        return None
+    (_, f0), (term1, f1) = terms
+    if abs(f1) == 1.0:
+        return ("add", (signed[0], signed[1]))
+    return ("mad", (term1, const_src([f1]), signed[0]))
