@@ -363,11 +363,11 @@ BUILTIN_VALUES = {
 def test_builtin_expansions_compute_what_the_gpu_computes(name):
     """atan(0.5) is 0.46365 on the interpreter as on llvmpipe (the old two-term atan gave 0.46095)."""
     import numpy as np
+    from test_emit_glsl import LANES, draw_points
 
     from smcheck.backends import interp
     from smcheck.frontend.load import compile_source
     from smcheck.pipeline import compile_program
-    from test_emit_glsl import LANES, draw_points
 
     expr, spread, tolerance = BUILTIN_VALUES[name]
     source = f"#version 330\nin vec4 a;\nin vec4 b;\nout vec4 color;\nvoid main() {{ color = {expr}; }}\n"

@@ -411,7 +411,7 @@ def _from_form(form: dict):
         return signed[0] if abs(factor) == 1.0 else ("mul", (term, const_src([factor])))
     if len(terms) != 2 or abs(terms[0][1]) != 1.0:
         return None
-    (_, f0), (term1, f1) = terms
+    term1, f1 = terms[1]
     if abs(f1) == 1.0:
         return ("add", (signed[0], signed[1]))
     return ("mad", (term1, const_src([f1]), signed[0]))

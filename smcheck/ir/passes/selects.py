@@ -152,8 +152,8 @@ def _select_peepholes(program: ir.Program) -> bool:
                 inst.op, inst.args = "cmp", (widen(sel.args[0], width), const_src([k - a]), const_src([k - b]))
             elif (inst.op == "mul" and not sel_src.neg and {a, b} <= {0.0, 1.0}
                   and (counts[sel.result] == 1 or inst.result not in add_read)):
-                pick = lambda v: widen(other, width) if v == 1.0 else const_src([0.0])
-                inst.op, inst.args = "cmp", (widen(sel.args[0], width), pick(a), pick(b))
+                kept, zero = widen(other, width), const_src([0.0])
+                inst.op, inst.args = "cmp", (widen(sel.args[0], width), kept if a == 1.0 else zero, kept if b == 1.0 else zero)
             else:
                 continue
             counts[sel.result] -= 1
