@@ -10,6 +10,7 @@ number there), as docs/cost-model.md explains.
 
     .venv/bin/python benchmarks/asm_validate.py            # table + tests/golden/asm/validated.json
     .venv/bin/python benchmarks/asm_validate.py --keep DIR # also keep the listings and reports
+    .venv/bin/python benchmarks/asm_validate.py --changed  # Wine only for listings that changed
 
 Needs Wine and the reference compiler: ``../shared/reference/refcompile.sh`` relative to the
 repository root, or the script the ``REFCOMPILE`` environment variable names (``refcompile.sh
@@ -33,7 +34,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
 
-from smcheck import ir  # noqa: E402
+from smcheck.ir import nodes as ir  # noqa: E402
 from smcheck.d3d9.cost import count, fits  # noqa: E402
 from smcheck.diagnostics import SmcheckError  # noqa: E402
 from smcheck.d3d9.emit_asm import emit_asm, legalisation_slots, listing_slots, listing_temps  # noqa: E402
@@ -94,7 +95,9 @@ def microsoft_counts(asm: str, profile: str, keep: Path | None, name: str) -> di
     return {"assembles": True, "alu": alu, "tex": tex, "total": total, "count": "comment"}
 
 
-def validate(job, keep: Path | None) -> dict | None:
+def validate(job, keep: Path | None, recorded: dict | None = None) -> dict | None:
+    """One listing's entry; ``recorded`` (id -> entry of validated.json) is reused where the IR and
+    the listing are byte for byte the ones it records, as Microsoft's verdict on them is the same."""
     ident, source, shader, profile, build = job
     try:
         program = build()
@@ -109,6 +112,9 @@ def validate(job, keep: Path | None) -> dict | None:
         return {**entry, "assembles": False, "emitted": False, "error": f"emit_asm crashed: {exc!r}"}
     if keep:
         (keep / (re.sub(r"[^A-Za-z0-9_.-]", "_", ident) + ".asm")).write_text(asm)
+    old = (recorded or {}).get(ident)
+    if old and old.get("asm_sha256") == digest(asm) and old.get("ir_sha256") == digest(ir.format_program(program, stable=True)):
+        return old
     c = count(program, profile)
     ms = microsoft_counts(asm, profile, keep, ident)
     entry.update({
@@ -163,6 +169,8 @@ def main() -> int:
     parser.add_argument("--keep", type=Path, help="directory for the listings and refcompile reports")
     parser.add_argument("--only", help="substring of the ids to run")
     parser.add_argument("--no-write", action="store_true", help="do not rewrite validated.json")
+    parser.add_argument("--changed", action="store_true",
+                        help="keep the recorded entries whose IR and listing are unchanged (Wine for the others only)")
     args = parser.parse_args()
     if not REFCOMPILE.exists():
         print(f"{REFCOMPILE} not found: the reference compiler is not installed", file=sys.stderr)
@@ -170,10 +178,11 @@ def main() -> int:
     if args.keep:
         args.keep.mkdir(parents=True, exist_ok=True)
     entries = []
+    recorded = {e["id"]: e for e in json.loads(OUTPUT.read_text())["entries"]} if args.changed and OUTPUT.exists() else None
     for job in jobs():
         if args.only and args.only not in job[0]:
             continue
-        entry = validate(job, args.keep)
+        entry = validate(job, args.keep, recorded)
         if entry is not None:
             entries.append(entry)
             print(f"{entry['id']}: {'ok' if entry['assembles'] else 'REFUSED ' + entry.get('error', '')}", file=sys.stderr)
