@@ -101,6 +101,8 @@ _OTHER_RULES = {
     "E-emit-asm": "the program cannot be written as D3D9 assembly",
     "E-emit-glsl": "the program cannot be written as GLSL 330",
     "X3511": "a loop that cannot be unrolled (Microsoft's X3511)",
+    "X4502": "gl_FragCoord (VPOS) or gl_FrontFacing (VFACE) in a profile without them (Microsoft's X4502)",
+    "X5631": "gl_FragCoord.z or .w in ps_3_0, whose VPOS has only x and y (Microsoft's X5631)",
     "E-fallback": "no fallback can be derived for the lower profile",
     "E-run-over-budget": "running a program on a profile it does not fit (--ignore-budget allows it)",
     # files, scenes, the GPU

@@ -17,7 +17,7 @@ from smcheck.rules import BUDGET_RULES, RULES, budget_code
 
 ROOT = Path(__file__).resolve().parent.parent
 
-#: 3 x sin of a vec4: 111 arithmetic slots: over ps_2_0's 64 and its 96 in total, on 'main'.
+#: 10 x sin of a vec4 (fxc's 9-instruction polynomial each): 103 arithmetic slots: over ps_2_0's 64 and its 96 in total, on 'main'.
 OVERFLOW = """// smcheck: profile=ps_2_0
 varying vec2 uv;
 {above}void main() {{
@@ -25,6 +25,13 @@ varying vec2 uv;
     v = sin(v * 1.5 + 0.25);
     v = sin(v * 2.5 + 0.25);
     v = sin(v * 3.5 + 0.25);
+    v = sin(v * 4.5 + 0.25);
+    v = sin(v * 5.5 + 0.25);
+    v = sin(v * 6.5 + 0.25);
+    v = sin(v * 7.5 + 0.25);
+    v = sin(v * 8.5 + 0.25);
+    v = sin(v * 9.5 + 0.25);
+    v = sin(v * 10.5 + 0.25);
     gl_FragColor = v;
 }}
 """
@@ -130,9 +137,9 @@ def test_github_lines_are_exact(project, capsys):
     assert code == 1
     head = "::error file=shaders/big.frag,line=3,col=6,endColumn=10,title=smcheck "
     assert out.splitlines() == [
-        head + "E-budget-arithmetic::too many arithmetic instruction slots: 111 > 64 (ps_2_0)",
-        head + "E-budget-total::too many instruction slots in total: 111 > 96 (ps_2_0)",
-        head + "E-budget-executed-max::too many executed instructions (worst case): 111 > 96 (ps_2_0)",
+        head + "E-budget-arithmetic::too many arithmetic instruction slots: 103 > 64 (ps_2_0)",
+        head + "E-budget-total::too many instruction slots in total: 103 > 96 (ps_2_0)",
+        head + "E-budget-executed-max::too many executed instructions (worst case): 103 > 96 (ps_2_0)",
     ]
 
 
@@ -165,11 +172,11 @@ def test_markdown_table_for_a_pull_request(project, capsys):
     assert header.startswith("| shader | profile | arithmetic slots |") and header.endswith("| result |")
     assert rule == "|" + "---|" * 12
     cells = [c.strip() for c in big.strip("|").split("|")]
-    assert cells[:5] == ["`big.frag`", "ps_2_0", "111 / 64 ✗", "0 / 32", "111 / 96 ✗"]
+    assert cells[:5] == ["`big.frag`", "ps_2_0", "103 / 64 ✗", "0 / 32", "103 / 96 ✗"]
     assert cells[-1].startswith("✗ does not fit ps_2_0: too many arithmetic")
     assert ok.endswith("| ✓ fits ps_2_0 (3/96 slots) |")
     assert "2 shaders: 1 fit, 1 do not fit, 0 with errors" in lines
-    assert "| `big.frag:3:6` | error | `E-budget-arithmetic` | too many arithmetic instruction slots: 111 > 64 (ps_2_0) |" in lines
+    assert "| `big.frag:3:6` | error | `E-budget-arithmetic` | too many arithmetic instruction slots: 103 > 64 (ps_2_0) |" in lines
 
 
 def test_markdown_cells_escape_pipes_and_newlines():
@@ -187,8 +194,8 @@ def test_a_comment_ignores_an_overrun_on_its_line_or_the_next(project, capsys, a
     code, out, err = smcheck(capsys, "budget", "big.frag")
     assert code == (0 if ignored else 1)
     if ignored:
-        assert "fits ps_2_0 (111/96 slots); ignored: E-budget-arithmetic, E-budget-executed-max, E-budget-total" in out
-        assert re.search(r"arithmetic slots\s+111\s+64\s+ignored", out) and "error:" not in err
+        assert "fits ps_2_0 (103/96 slots); ignored: E-budget-arithmetic, E-budget-executed-max, E-budget-total" in out
+        assert re.search(r"arithmetic slots\s+103\s+64\s+ignored", out) and "error:" not in err
     else:
         assert "big.frag:5:6: error: too many arithmetic" in err
         assert "warning: unused suppression: no E-budget-arithmetic here" in err
@@ -283,17 +290,17 @@ def test_a_baseline_accepts_todays_overruns_and_fails_on_growth(project, capsys)
     recorded = json.loads((project / "budgets.json").read_text())
     assert recorded["smcheck_baseline"] == 1
     assert [(e["file"], e["profile"], e["code"], e["used"], e["limit"]) for e in recorded["overruns"]] == [
-        ("big.frag", "ps_2_0", "E-budget-arithmetic", 111, 64),
-        ("big.frag", "ps_2_0", "E-budget-executed-max", 111, 96),
-        ("big.frag", "ps_2_0", "E-budget-total", 111, 96)]
+        ("big.frag", "ps_2_0", "E-budget-arithmetic", 103, 64),
+        ("big.frag", "ps_2_0", "E-budget-executed-max", 103, 96),
+        ("big.frag", "ps_2_0", "E-budget-total", 103, 96)]
     code, out, err = smcheck(capsys, "budget", "big.frag", "ok.frag", "--baseline", "budgets.json")
     assert code == 0 and "error:" not in err and "2 shaders: 2 fit" in out
     write(project, "big.frag", OVERFLOW.format(above="").replace("gl_FragColor = v;", "gl_FragColor = sin(v);"))
     code, out, err = smcheck(capsys, "budget", "big.frag", "--baseline", "budgets.json", "--format", "github")
     assert code == 1 and out.splitlines()[0] == (
         "::error file=big.frag,line=3,col=6,endColumn=10,title=smcheck E-budget-arithmetic::"
-        "too many arithmetic instruction slots: 146 > 64 (ps_2_0)%0Abig.frag:3:6: note: the baseline budgets.json "
-        "accepts up to 111")
+        "too many arithmetic instruction slots: 112 > 64 (ps_2_0)%0Abig.frag:3:6: note: the baseline budgets.json "
+        "accepts up to 103")
 
 
 def test_a_new_overrun_is_not_in_the_baseline(project, capsys):
@@ -385,10 +392,10 @@ def test_the_baseline_table_shows_growth_and_fixes(project, capsys):
     table = out.split("baseline budgets.json:\n")[1].splitlines()
     assert code == 1 and [line.split() for line in table[:4]] == [
         ["shader", "profile", "code", "baseline", "now", "delta"],
-        ["big.frag", "ps_2_0", "E-budget-arithmetic", "111", "146", "+35", "grew"],
-        ["big.frag", "ps_2_0", "E-budget-executed-max", "111", "146", "+35", "grew"],
-        ["big.frag", "ps_2_0", "E-budget-total", "111", "146", "+35", "grew"]]
-    assert table[4].split() == ["small.frag", "ps_2_0", "E-budget-arithmetic", "111", "3", "-108", "fixed"]
+        ["big.frag", "ps_2_0", "E-budget-arithmetic", "103", "112", "+9", "grew"],
+        ["big.frag", "ps_2_0", "E-budget-executed-max", "103", "112", "+9", "grew"],
+        ["big.frag", "ps_2_0", "E-budget-total", "103", "112", "+9", "grew"]]
+    assert table[4].split() == ["small.frag", "ps_2_0", "E-budget-arithmetic", "103", "3", "-100", "fixed"]
     out = smcheck(capsys, "budget", "small.frag", "--baseline", "budgets.json", "--format", "markdown")[1]
     assert "### baseline `budgets.json`" in out
-    assert "| `small.frag` | ps_2_0 | `E-budget-total` | 111 | 3 | -108 | fixed |" in out
+    assert "| `small.frag` | ps_2_0 | `E-budget-total` | 103 | 3 | -100 | fixed |" in out
