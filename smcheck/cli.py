@@ -29,6 +29,7 @@ if TYPE_CHECKING:  # imported lazily at run time, like every stage
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
 SHADER_SUFFIXES = (".frag", ".fs", ".glsl")
+QUOTABLE_SUFFIXES = (*SHADER_SUFFIXES, ".toml")  # files whose lines error excerpts may show
 
 
 class UsageError(Exception):
@@ -260,13 +261,16 @@ def print_located(diagnostics, sources) -> None:
 # ---------------------------------------------------------------- run / render / compare / demo
 def print_diagnostics(diagnostics) -> None:
     """Located diagnostics with caret excerpts from the files they name; unlocated ones as
-    ``smcheck: error: ...``."""
+    ``smcheck: error: ...``.  Only shader sources and TOML files are quoted: a "shader" that is
+    really some other file (``/etc/passwd``) must not have its lines printed into a CI log."""
     from smcheck.diagnostics import format_diagnostic
 
     sources: dict[str, str] = {}
     for diag in diagnostics:
         name = diag.span.file if diag.span else None
-        if name and name not in sources:
+        if name and (Path(name).suffix not in QUOTABLE_SUFFIXES or not Path(name).is_file()):
+            sources[name] = ""
+        elif name and name not in sources:
             try:
                 sources[name] = Path(name).read_text(encoding="utf-8")
             except (OSError, UnicodeDecodeError):
@@ -595,6 +599,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="profile for every shader (default: configuration override, comment, folder, configuration, ps_3_0)")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.add_argument("--scene", metavar="SCENE", help="also count the shader specialised on the scene's uniforms")
+    _allow_path_argument(p)
     _ci_arguments(p)
     known = p.add_mutually_exclusive_group()
     known.add_argument("--baseline", metavar="JSON",
@@ -623,6 +628,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("run", help="run a scene's shader in the CPU interpreter with D3D9 semantics")
     p.add_argument("--max-pixels", type=int, metavar="N", help="allow scenes with more pixels than the default limit (2048x4096; about 150 bytes each in the interpreter)")
+    _allow_path_argument(p)
     p.add_argument("scene", metavar="SCENE", help="scene file (.toml)")
     p.add_argument("-o", "--output", metavar="PNG", help="write the image as PNG")
     p.add_argument("--npy", metavar="NPY", help="write float32 RGBA (H, W, 4), NaN off the quad")
@@ -637,6 +643,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("render", help="render a scene with OpenGL (moderngl, headless EGL)")
     p.add_argument("--max-pixels", type=int, metavar="N", help="allow scenes with more pixels than the default limit (2048x4096; about 150 bytes each in the interpreter)")
+    _allow_path_argument(p)
     p.add_argument("scene", metavar="SCENE", help="scene file (.toml)")
     p.add_argument("-o", "--output", metavar="PNG", help="write the image as PNG")
     p.add_argument("--npy", metavar="NPY", help="write float32 RGBA (H, W, 4), NaN off the quad")
@@ -646,6 +653,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("compare", help="compare two images: run:SCENE, render:SCENE[@SHADER] or a .npy file")
     p.add_argument("--max-pixels", type=int, metavar="N", help="allow scenes with more pixels than the default limit (2048x4096; about 150 bytes each in the interpreter)")
+    _allow_path_argument(p)
     p.add_argument("a", metavar="A")
     p.add_argument("b", metavar="B")
     p.add_argument("--format", choices=("text", "json"), default="text", help="report format (default: text)")
@@ -686,6 +694,12 @@ def _ci_arguments(p: argparse.ArgumentParser) -> None:
     where.add_argument("--no-config", action="store_true", help="read no configuration file")
 
 
+def _allow_path_argument(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--allow-path", action="append", metavar="DIR",
+                   help="let scenes read shaders and textures under DIR too (repeatable; by default only "
+                        "the scene's folder and the shipped shaders)")
+
+
 def _stress_arguments(p: argparse.ArgumentParser) -> None:
     # Family and mode names are checked by stress.main, so building this parser imports no numpy.
     p.add_argument("--shader", action="append", metavar="NAME",
@@ -701,23 +715,42 @@ def _stress_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def _run_with_limits(args: argparse.Namespace) -> int:
-    """Run the verb under the resource limits its options raise (checked when a scene loads).
+    """Run the verb under the resource limits and file access its options set (checked when a
+    scene loads).
 
-    The limit is restored afterwards, so one in-process call (tests, the API) never leaks its
-    ``--max-pixels`` into the next.
+    Both are restored afterwards, so one in-process call (tests, the API) never leaks its
+    ``--max-pixels`` or ``--allow-path`` into the next.
     """
     max_pixels = getattr(args, "max_pixels", None)
-    if max_pixels is None:
-        return args.func(args)
-    if max_pixels < 1:
+    if max_pixels is not None and max_pixels < 1:
         raise UsageError(f"--max-pixels {max_pixels}: expected a whole number >= 1")
     from smcheck.scene import schema
 
-    saved, schema.max_pixels = schema.max_pixels, max_pixels
+    roots = _allowed_roots(args) if hasattr(args, "allow_path") else []
+    saved = schema.max_pixels, schema.allowed_roots
+    schema.max_pixels = max_pixels if max_pixels is not None else schema.max_pixels
+    schema.allowed_roots = tuple(roots)
     try:
         return args.func(args)
     finally:
-        schema.max_pixels = saved
+        schema.max_pixels, schema.allowed_roots = saved
+
+
+def _allowed_roots(args: argparse.Namespace) -> list[Path]:
+    """The folders scenes may read besides their own: ``--allow-path`` and the configuration's
+    ``allow_paths`` (an unusable configuration adds none here; parse and budget report it)."""
+    from smcheck.config import ConfigError, discover
+
+    roots = []
+    for raw in args.allow_path or ():
+        if not Path(raw).is_dir():
+            raise UsageError(f"--allow-path {raw}: no such folder")
+        roots.append(Path(raw))
+    try:
+        config = discover(getattr(args, "config", None), getattr(args, "no_config", False))
+    except ConfigError:
+        return roots
+    return roots + config.allowed_roots()
 
 
 def main(argv: Sequence[str] | None = None) -> int:

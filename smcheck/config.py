@@ -11,6 +11,7 @@ table; :func:`load_config` reads and checks it.  The table (docs/ci.md has the r
     exclude = ["shaders/vendor"]    # globs, relative to the configuration's folder
     ignore = ["W-qualifier"]        # codes ignored in every file
     baseline = "budgets.json"       # accepted overruns (smcheck budget --write-baseline)
+    allow_paths = ["../textures"]   # folders scenes may read besides their own (docs/scenes.md)
     [overrides."fallback/*.frag"]   # later tables win over earlier ones
     profile = "ps_2_0"
     defines = { STEPS = 8 }
@@ -89,6 +90,7 @@ class Config:
     ignore: IgnoredCodes = ()
     overrides: tuple[Override, ...] = ()
     baseline: str | None = None  # as written, relative to the configuration's folder
+    allow_paths: tuple[str, ...] = ()  # folders scenes may read from, relative to the configuration's folder
     warnings: tuple[Diagnostic, ...] = ()
 
     @property
@@ -104,6 +106,10 @@ class Config:
     def default_paths(self) -> list[str]:
         """``paths`` as the working folder reaches them."""
         return [os.path.relpath(self.root / p) for p in self.paths]
+
+    def allowed_roots(self) -> list[Path]:
+        """``allow_paths`` as folders (scenes may read files inside them)."""
+        return [self.root / p for p in self.allow_paths]
 
     def baseline_path(self) -> str | None:
         """``baseline`` as the working folder reaches it."""
@@ -276,6 +282,7 @@ def _format(value: Any) -> str:
 _TOP_KEYS: dict[str, Callable[[Any], Any]] = {
     "profile": _profile_list, "defines": _define_table, "format": _format, "paths": _strings,
     "exclude": _strings, "ignore": _strings, "overrides": lambda v: v, "baseline": _string,
+    "allow_paths": _strings,
 }
 _OVERRIDE_KEYS: dict[str, Callable[[Any], Any]] = {"profile": _profile_list, "defines": _define_table,
                                                    "ignore": _strings}
@@ -294,7 +301,7 @@ class _Reader:
         return Config(path=path, profiles=top.get("profile"), defines=top.get("defines", {}), format=top.get("format"),
                       paths=top.get("paths", ()), exclude=top.get("exclude", ()),
                       ignore=self.codes(top.get("ignore", ()), ("ignore",)), overrides=overrides,
-                      baseline=top.get("baseline"),
+                      baseline=top.get("baseline"), allow_paths=top.get("allow_paths", ()),
                       warnings=tuple(d for d in self.sink.items if d.severity == "warning"))
 
     def override(self, pattern: str, body: Any) -> Override:

@@ -107,6 +107,7 @@ _OTHER_RULES = {
     "E-usage": "a bad option value",
     "E-missing-dependency": "an optional package that is not installed",
     "E-scene-file": "a scene's file that cannot be used",
+    "E-scene-access": "a scene's file outside the folders it may read, or not a regular file",
     "E-scene-key": "unknown key in a scene file",
     "E-scene-limit": "a scene larger than the limit",
     "E-scene-missing": "a required scene key is missing",

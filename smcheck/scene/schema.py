@@ -16,7 +16,9 @@ from __future__ import annotations
 
 import difflib
 import math
+import os
 import re
+import stat
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping
@@ -416,6 +418,31 @@ def _table(key: tuple[str, ...]) -> str:
     return f"[{_name(key)}] " if key else ""
 
 
+#: Folders besides the scene's own and the shipped shaders that a scene may read files from
+#: (``--allow-path DIR``, the configuration's ``allow_paths``); set by the command line.
+allowed_roots: tuple[Path, ...] = ()
+
+
+def access_problem(path: Path, scene_dir: Path) -> str | None:
+    """Why a scene may not read ``path``, or None: it must be a regular file (a FIFO would block
+    the read forever, a device never end) whose real location, links followed, lies inside the
+    scene's folder, the shipped shaders or an allowed root (so a published CI log can never show
+    a line of ``/etc/passwd`` that a scene named).  A missing file or a folder is the caller's to
+    report."""
+    try:
+        real = path.resolve(strict=True)
+        mode = os.stat(real).st_mode  # stat, never open: opening a FIFO blocks
+    except (OSError, RuntimeError):  # missing, or a loop of links
+        return None
+    roots = (scene_dir.resolve(), shipped_dir(), *(Path(r).resolve() for r in allowed_roots))
+    if not any(real.is_relative_to(root) for root in roots):
+        return (f"{real} lies outside the scene's folder and the shipped shaders; "
+                "--allow-path DIR (or allow_paths in the configuration) allows another folder")
+    if not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):  # a folder: the caller says "is a folder"
+        return "is not a regular file (a FIFO, device or socket); scenes read only files"
+    return None
+
+
 def resolve_shader(name: str, scene_dir: Path) -> Path | None:
     """A shader path relative to the scene file, else a shipped shader name (``ps30/a.frag`` or
     ``smcheck:ps30/a.frag``); None if neither."""
@@ -447,7 +474,11 @@ def parse_scene(text: str, filename: str, base_dir: Path | None = None, sink: Di
         sink.error(Span(filename, 1, 1), "missing required key 'shader' (the fragment shader to render)", code="E-scene-missing")
     shader = top.get("shader")
     shader_path = resolve_shader(shader, base_dir) if shader else None
-    if shader and shader_path is None and (base_dir / shader).is_dir():
+    refused = access_problem(shader_path or base_dir / shader, base_dir) if shader else None
+    if refused:
+        reader.error(("shader",), f"shader: {shader!r}: {refused}", "E-scene-access")
+        shader_path = None
+    elif shader and shader_path is None and (base_dir / shader).is_dir():
         reader.error(("shader",), f"shader: {shader!r} is a folder, expected a shader file", "E-scene-file")
     elif shader and shader_path is None:
         reader.error(("shader",), f"shader: no file {shader!r} next to the scene nor among the shipped shaders ({shipped_dir()})", "E-scene-file")
@@ -536,6 +567,10 @@ def _textures(reader: _Reader, data: dict, base_dir: Path) -> dict[str, TextureS
         resolved = None
         if path is not None:
             resolved = base_dir / path
+            refused = access_problem(resolved, base_dir)
+            if refused:
+                reader.error(key + ("path",), f"textures.{name}.path: {path!r}: {refused}", "E-scene-access")
+                continue
             try:
                 probe_image(resolved)
             except ImageError as exc:
