@@ -348,10 +348,10 @@ def check_scene_against_shader(scene, defines) -> None:
     a varying with no source), for the GPU path too: render_scene does not make them, and the
     driver would silently ignore an unknown uniform.  Warnings are printed, errors raised."""
     from smcheck.diagnostics import SmcheckError
-    from smcheck.frontend.load import load_shader, shader_interface
-    from smcheck.scene.schema import validate_against_shader
+    from smcheck.frontend.load import shader_interface
+    from smcheck.scene.schema import load_scene_shader, validate_against_shader
 
-    frontend = load_shader(scene.shader_path, {**scene.defines, **(defines or {})})
+    frontend = load_scene_shader(scene, defines)
     problems = list(frontend.sink.items)
     if frontend.ok:
         problems += validate_against_shader(scene, *shader_interface(frontend.unit))

@@ -238,7 +238,9 @@ def _front_end(source: ShaderSource, scene: Scene | None, defines: Mapping[str, 
     from smcheck.frontend.load import compile_source, load_shader
 
     if scene is not None:
-        return load_shader(scene.shader_path, {**scene.defines, **(defines or {})})
+        from smcheck.scene.schema import load_scene_shader
+
+        return load_scene_shader(scene, defines)
     if isinstance(source, Source):
         return compile_source(source.text, source.filename, defines)
     return load_shader(source, defines)

@@ -97,8 +97,20 @@ def read_text_file(path: str | Path, what: str) -> str:
         raise SmcheckError.at(Span(str(path), line, column), message, code="E-encoding") from None
 
 
+def _struct_members(name: str, ty) -> dict[str, str]:
+    """``light`` of ``struct { vec3 color; }`` -> ``{"light.color": "vec3"}`` (nested structs too)."""
+    members: dict[str, str] = {}
+    for field_name, field_type in ty.struct.fields:
+        if field_type.kind == "struct" and not field_type.is_array:
+            members.update(_struct_members(f"{name}.{field_name}", field_type))
+        else:
+            members[f"{name}.{field_name}"] = str(field_type)
+    return members
+
+
 def shader_interface(unit) -> tuple[dict[str, str], dict[str, str], dict[str, str]]:
-    """(uniforms, varyings, samplers) of a typed TranslationUnit, name -> GLSL type string."""
+    """(uniforms, varyings, samplers) of a typed TranslationUnit, name -> GLSL type string; a struct
+    uniform is listed member by member (``light.color``)."""
     uniforms: dict[str, str] = {}
     varyings: dict[str, str] = {}
     samplers: dict[str, str] = {}
@@ -109,7 +121,9 @@ def shader_interface(unit) -> tuple[dict[str, str], dict[str, str], dict[str, st
             sym = declarator.ref
             if sym is None:
                 continue
-            if sym.kind == "uniform":
+            if sym.kind == "uniform" and sym.type.kind == "struct" and not sym.type.is_array:
+                uniforms.update(_struct_members(sym.name, sym.type))  # set member by member, as GL does
+            elif sym.kind == "uniform":
                 (samplers if sym.type.is_sampler else uniforms)[sym.name] = str(sym.type)
             elif sym.kind == "input":
                 varyings[sym.name] = str(sym.type)

@@ -808,6 +808,11 @@ class _AstBuilder(Transformer_NonRecursive):
         base, name = children
         return A.Field(self._span(meta), base, str(name), name_span=self._tspan(name))
 
+    def method(self, meta, children):
+        """``a.length()``: a Field whose name ends in ``()``; the checker folds it to the array size."""
+        base, name = children
+        return A.Field(self._span(meta), base, f"{name}()", name_span=self._tspan(name))
+
     def call(self, meta, children):
         callee, *args = children
         args = tuple(a for a in args if a is not None)

@@ -15,6 +15,8 @@ Rules (for #version 100/110/120, or no #version):
 * ``gl_FragColor`` → ``smcheck_FragColor`` and ``gl_FragData[n]`` → ``smcheck_FragData{n}``,
   declared ``layout(location = n) out vec4 …;`` just before the first line of code;
   ``gl_FragDepthEXT`` → ``gl_FragDepth``;
+* names that 330 takes but 1.x leaves to the user (``texture``, ``layout``, ``uint``, …:
+  :data:`CAPTURED_BY_330`) → ``smcheck_<name>``;
 * ``#extension`` lines for features that are core in 330 (texture_lod, standard_derivatives,
   frag_depth, draw_buffers) become empty lines; ``precision`` statements are kept (330 accepts
   and ignores them).
@@ -66,6 +68,22 @@ for _suffix in ("", "EXT", "ARB"):
         _RENAMES.setdefault(_old + _suffix, _new)
 
 
+#: Names a 1.x shader may use for its own variables and functions that #version 330 takes: the
+#: functions the rewrite itself produces (``texture``: a variable of that name would hide the
+#: function every ``texture2D`` becomes) and 330's new keywords.  The rewrite renames them
+#: ``smcheck_<name>`` throughout; :attr:`Rewritten.renamed` maps the uniforms and varyings back.
+CAPTURED_BY_330 = (
+    "texture", "textureLod", "textureProj", "textureProjLod", "textureGrad", "textureProjGrad",
+    "layout", "smooth", "flat", "noperspective", "centroid", "invariant", "uint", "uvec2", "uvec3", "uvec4",
+    "isampler1D", "isampler2D", "isampler3D", "isamplerCube", "usampler1D", "usampler2D", "usampler3D", "usamplerCube",
+    "sampler1DArray", "sampler2DArray", "isampler1DArray", "isampler2DArray", "usampler1DArray", "usampler2DArray",
+    "sampler1DArrayShadow", "sampler2DArrayShadow", "samplerCubeShadow", "samplerBuffer", "isamplerBuffer",
+    "usamplerBuffer", "isampler2DRect", "usampler2DRect", "sampler2DMS", "isampler2DMS", "usampler2DMS",
+    "sampler2DMSArray", "isampler2DMSArray", "usampler2DMSArray",
+)
+_RENAMES.update((name, f"smcheck_{name}") for name in CAPTURED_BY_330)
+
+
 def _token_pattern(renames: Mapping[str, str]) -> re.Pattern[str]:
     return re.compile(r"\bgl_FragData\s*\[\s*(\d+)\s*\]|\b(" + "|".join(sorted(renames, key=len, reverse=True)) + r")\b")
 
@@ -99,6 +117,11 @@ class Rewritten:
     rewritten: bool  # False when the source was already 330-level and is compiled as written
     lines: Mapping[int, str]  # original line number -> output text of that line (rewritten lines)
     columns: Mapping[int, ColumnMap]  # original line number -> column map (lines with edits)
+    renamed: Mapping[str, str] = field(default_factory=dict)  # the source's names the rewrite changed
+
+    def name(self, original: str) -> str:
+        """The name a uniform or varying of the source has in :attr:`text`."""
+        return self.renamed.get(original, original)
 
     def original_position(self, line: int, column: int, collapsed: bool = True) -> tuple[int, int]:
         """Original (line, column) of a driver message position in source string 0.
@@ -131,7 +154,7 @@ def to_glsl330(source: str, defines: Mapping[str, str] | None = None) -> Rewritt
             renames = {**_RENAMES, **{k: f"smcheck_{k}" for k in gl_macros}}
             token = _token_pattern(renames)
     if header_defines:
-        header += [f"#line 1 {DEFINES_STRING}"] + [f"#define {k} {v}" for k, v in header_defines.items()]
+        header += [f"#line 1 {DEFINES_STRING}"] + [f"#define {k} {_as_front_end_reads(v)}" for k, v in header_defines.items()]
     body_start = 0 if version_index is None else version_index + 1
     header.append(f"#line {body_start + 1} {SOURCE_STRING}")
     body = lines[body_start:]
@@ -143,7 +166,31 @@ def to_glsl330(source: str, defines: Mapping[str, str] | None = None) -> Rewritt
     if legacy:
         body = _insert_declarations(body, body_start, outputs)
     text = "\n".join(header + body)
-    return Rewritten(text, source_version, legacy, line_texts, columns)
+    renamed = {n: f"smcheck_{n}" for n in CAPTURED_BY_330 if legacy and re.search(rf"\b{n}\b", source)}
+    return Rewritten(text, source_version, legacy, line_texts, columns, renamed)
+
+
+_COMMENT_OPENING = re.compile(r"/\*|//")
+
+
+def _as_front_end_reads(value: str) -> str:
+    """A define's value as smcheck's preprocessor reads it, for the one-line ``#define`` of the
+    header: a line break is white space, and a ``/*`` the value does not close ends the value
+    (it must not comment out the user's first lines on the GPU only).
+
+        >>> _as_front_end_reads("1.0 /* one */ + 2.0 /* open"), _as_front_end_reads("a\\nb // c")
+        ('1.0 /* one */ + 2.0 ', 'a b // c')
+    """
+    value = value.replace("\r", " ").replace("\n", " ")
+    pos = 0
+    while (found := _COMMENT_OPENING.search(value, pos)) is not None:
+        if found.group() == "//":
+            return value  # runs to the end of the #define line on both sides
+        close = value.find("*/", found.end())
+        if close < 0:
+            return value[:found.start()]
+        pos = close + 2
+    return value
 
 
 def _gl_macros(version: int, es: bool, source: str, defines: Mapping[str, str]) -> dict[str, str]:

@@ -229,7 +229,8 @@ def map_driver_messages(message: str, rewritten: Rewritten, shader_file: str, sc
 def _program(gl: _GL, scene: Scene, rewritten: Rewritten, shader_file: str):
     version = "300 es" if rewritten.source_version == "300 es" else "330"
     try:
-        return gl.program(vertex_shader(scene.varyings, version), rewritten.text)
+        varyings = {rewritten.name(n): a for n, a in scene.varyings.items()}  # as the rewrite names them
+        return gl.program(vertex_shader(varyings, version), rewritten.text)
     except gl.mgl.Error as exc:
         raise SmcheckError(map_driver_messages(str(exc), rewritten, shader_file, scene)) from None
 
@@ -250,13 +251,13 @@ def _vertex_array(gl: _GL, program, scene: Scene):
     return gl.ctx.vertex_array(program, content, skip_errors=True), [c[0] for c in content]
 
 
-def _set_uniforms(program, scene: Scene) -> list[Diagnostic]:
+def _set_uniforms(program, scene: Scene, rewritten: Rewritten) -> list[Diagnostic]:
     problems = []
     for name, value in scene.uniforms.items():
-        if name not in program:
+        if rewritten.name(name) not in program:
             continue  # not declared, or optimised away by the driver
         try:
-            program[name].value = value
+            program[rewritten.name(name)].value = value
         except Exception as exc:  # moderngl raises struct/Type errors for a wrong shape
             problems.append(Diagnostic("error", scene.span("uniforms", name), f"uniforms.{name}: cannot set it: {exc}", "E-scene-type"))
     return problems
@@ -279,14 +280,14 @@ def render_scene(
     source = shader_source_override if shader_source_override is not None else _read_shader(scene)
     rewritten = to_glsl330(source, {**scene.defines, **(defines or {})})
     program = _program(gl, scene, rewritten, shader_file)
-    problems = _set_uniforms(program, scene)
+    problems = _set_uniforms(program, scene, rewritten)
     if problems:
         raise SmcheckError(problems)
     textures = []
     for unit, (name, spec) in enumerate(sorted(scene.textures.items())):
-        if name not in program:
+        if rewritten.name(name) not in program:
             continue  # the driver found the sampler unused: nothing to upload or bind
-        program[name].value = unit
+        program[rewritten.name(name)].value = unit
         textures.append((gl.texture(spec), unit))
     fbo, colour, depth, coverage_fbo, coverage = gl.target(scene.width, scene.height)
     vao, buffers = _vertex_array(gl, program, scene)

@@ -110,8 +110,9 @@ class Scene:
     spans: Mapping[tuple[str, ...], Span] = field(default_factory=dict, compare=False, repr=False)
 
     def span(self, *key: str) -> Span:
-        """Where ``key`` (e.g. ``("uniforms", "bumpScale")``) is written, or its closest table."""
-        return locate(self.spans, key, str(self.path))
+        """Where ``key`` (e.g. ``("uniforms", "bumpScale")``; a struct member's ``"light.color"``
+        is ``("uniforms", "light", "color")``) is written, or its closest table."""
+        return locate(self.spans, tuple(part for k in key for part in k.split(".")), str(self.path))
 
     @property
     def width(self) -> int:
@@ -290,18 +291,52 @@ def _fov(v: Any) -> float:
     return f
 
 
+#: Numbers one scene uniform may hold: an array uniform as large as the roomiest profile's 224
+#: float constant registers, four components each.
+MAX_UNIFORM_NUMBERS = 1024
+
+
 def _uniform_value(v: Any) -> Any:
+    """A number, boolean or scene quantity name; an array of up to 16 of them (a vector, a matrix
+    column by column, or an array of scalars); an array of such arrays (an array uniform,
+    element by element); or a table (a struct, member by member)."""
     if isinstance(v, (int, float)) and not isinstance(v, bool):
         _check_float32(v)
     if isinstance(v, (bool, int, float, str)):  # a string names a scene quantity (resolved later)
         return v
-    if isinstance(v, list) and 1 <= len(v) <= 16 and all(isinstance(x, (bool, int, float)) for x in v):
-        if not all(isinstance(x, bool) or math.isfinite(x) for x in v):
-            raise _Bad(f"expected finite numbers, got {_toml(v)}")
-        if not all(isinstance(x, bool) or _finite_float32(x) for x in v):
-            raise _Bad(f"expected numbers within +-{FLOAT32_MAX:.4g} (float32), got {_short(_toml(v))}")
-        return tuple(v)
-    raise _Bad(f"expected a number, a boolean, an array of up to 16 of them or a scene quantity name, got {_describe(v)}")
+    if isinstance(v, dict):
+        return {name: _uniform_value(member) for name, member in v.items()}
+    if isinstance(v, list) and v and all(isinstance(x, list) for x in v):
+        elements = tuple(_numbers_list(x, 16) for x in v)
+        if sum(map(len, elements)) > MAX_UNIFORM_NUMBERS:
+            raise _Bad(f"expected at most {MAX_UNIFORM_NUMBERS} numbers in all, got {sum(map(len, elements))}")
+        return elements
+    if isinstance(v, list):
+        return _numbers_list(v, MAX_UNIFORM_NUMBERS)
+    raise _Bad("expected a number, a boolean, an array of them, an array of arrays, a table (a struct) "
+               f"or a scene quantity name, got {_describe(v)}")
+
+
+def _numbers_list(v: list, most: int) -> tuple:
+    if not (1 <= len(v) <= most and all(isinstance(x, (bool, int, float)) for x in v)):
+        raise _Bad(f"expected an array of 1 to {most} numbers or booleans, got {_short(_toml(v))}")
+    if not all(isinstance(x, bool) or math.isfinite(x) for x in v):
+        raise _Bad(f"expected finite numbers, got {_short(_toml(v))}")
+    if not all(isinstance(x, bool) or _finite_float32(x) for x in v):
+        raise _Bad(f"expected numbers within +-{FLOAT32_MAX:.4g} (float32), got {_short(_toml(v))}")
+    return tuple(v)
+
+
+def _struct_members(values: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """``{"light": {"color": (1, 1, 1)}}`` -> ``{"light.color": (1, 1, 1)}``: the names the IR
+    and GL give struct members."""
+    flat: dict[str, Any] = {}
+    for name, value in values.items():
+        if isinstance(value, dict):
+            flat.update(_struct_members(value, f"{prefix}{name}."))
+        else:
+            flat[prefix + name] = value
+    return flat
 
 
 def _define_value(v: Any) -> str:
@@ -492,7 +527,7 @@ def parse_scene(text: str, filename: str, base_dir: Path | None = None, sink: Di
         quad=Quad(**reader.fields(reader.table(data.get("quad"), ("quad",)), ("quad",), QUAD_KEYS)),
         light=Light(**reader.fields(reader.table(data.get("light"), ("light",)), ("light",), LIGHT_KEYS)),
         textures=_textures(reader, data, base_dir),
-        uniforms=_open_table(reader, data, "uniforms", _uniform_value),
+        uniforms=_struct_members(_open_table(reader, data, "uniforms", _uniform_value)),
         varyings=_open_table(reader, data, "varyings", _choice(tuple(ATTRIBUTE_TYPES))),
         defines=_open_table(reader, data, "defines", _define_value, identifiers=True),
         spans=spans,
@@ -696,6 +731,29 @@ def _resolve_uniforms(reader: _Reader, scene: Scene) -> Scene:
 
 
 # ---------------------------------------------------------------- checks against the shader
+def load_scene_shader(scene: Scene, defines: Mapping[str, str] | None = None):
+    """The front end's result for the scene's shader with its ``[defines]`` (``defines``, the
+    command line's ``-D``, win); a problem with a scene define is reported at its key, not as a
+    ``-D`` the user never gave."""
+    from smcheck.frontend.load import load_shader
+
+    frontend = load_shader(scene.shader_path, {**scene.defines, **(defines or {})})
+    from_scene = {f"-D {k}={v}: ": k for k, v in scene.defines.items() if k not in (defines or {})}
+    frontend.sink.items[:] = [_at_scene_define(scene, d, from_scene) for d in frontend.sink.items]
+    return frontend
+
+
+def _at_scene_define(scene: Scene, diag: Diagnostic, from_scene: Mapping[str, str]) -> Diagnostic:
+    from dataclasses import replace
+
+    if diag.span is not None:
+        return diag
+    for prefix, name in from_scene.items():
+        if diag.message.startswith(prefix):
+            return replace(diag, span=scene.span("defines", name), message=f"defines.{name}: {diag.message[len(prefix):]}")
+    return diag
+
+
 def validate_against_shader(
     scene: Scene,
     uniforms: Mapping[str, str],
@@ -754,10 +812,15 @@ _COMPONENTS = {"float": 1, "int": 1, "bool": 1, "vec2": 2, "vec3": 3, "vec4": 4,
 
 def uniform_shape_problem(glsl_type: str, value: Any) -> str | None:
     """Why ``value`` cannot be a ``glsl_type`` uniform, or None if it can."""
+    array = re.fullmatch(r"(\w+)\[(\d+)\]", glsl_type)
+    if array:
+        return _array_shape_problem(array.group(1), int(array.group(2)), value)
     want = _COMPONENTS.get(glsl_type)
     if want is None:
         return f"uniforms of type {glsl_type} cannot be set from a scene"
     items = value if isinstance(value, tuple) else (value,)
+    if any(isinstance(x, tuple) for x in items):
+        return f"{glsl_type} needs {want} value{'s' if want > 1 else ''}, got an array of arrays"
     if len(items) != want:
         return f"{glsl_type} needs {want} value{'s' if want > 1 else ''}, got {len(items)}"
     integral = glsl_type.startswith(("int", "ivec"))
@@ -765,4 +828,19 @@ def uniform_shape_problem(glsl_type: str, value: Any) -> str | None:
         return f"{glsl_type} needs integers"
     if glsl_type.startswith(("bool", "bvec")) and not all(isinstance(x, bool) for x in items):
         return f"{glsl_type} needs true/false"
+    return None
+
+
+def _array_shape_problem(element: str, count: int, value: Any) -> str | None:
+    """Why ``value`` cannot be a ``element[count]`` uniform: every element must be given, each an
+    array of the element's values (``[[0.4, -0.3, 0.866]]``; scalars may be a flat array)."""
+    elements = value if isinstance(value, tuple) else (value,)
+    if _COMPONENTS.get(element) == 1 and not any(isinstance(x, tuple) for x in elements):
+        elements = tuple((x,) for x in elements)
+    if len(elements) != count:
+        return f"{element}[{count}] needs {count} element{'s' if count > 1 else ''}, got {len(elements)}"
+    for index, item in enumerate(elements):
+        problem = uniform_shape_problem(element, item)
+        if problem:
+            return f"element {index}: {problem}"
     return None

@@ -202,6 +202,8 @@ class ExpressionChecker(CheckerBase):
         t = base.ty
         if is_error(t):
             return replace(e, base=base, ty=ERROR)
+        if e.name.endswith("()"):
+            return self._method(e, base)
         if t.kind == "struct" and not t.is_array:
             field_type = t.struct.field(e.name)
             if field_type is None:
@@ -217,6 +219,16 @@ class ExpressionChecker(CheckerBase):
             return replace(e, base=base, ty=ty, swizzle=indices)
         self.error(e.name_span or e.span, f"'.{e.name}': cannot select a field or swizzle of '{t}'", "E-field")
         return replace(e, base=base, ty=ERROR)
+
+    def _method(self, e: A.Field, base: A.Expr) -> A.Expr:
+        """``array.length()`` (GLSL 1.20): the array's size, a constant int."""
+        at = e.name_span or e.span
+        if e.name != "length()" or not base.ty.is_array:
+            self.error(at, f"'.{e.name}': only arrays have a method, length()", "E-field")
+            return replace(e, base=base, ty=ERROR)
+        if not self._require_desktop(120, at, "array .length()"):
+            return replace(e, base=base, ty=ERROR)
+        return A.IntLit(e.span, base.ty.array, ty=INT)
 
     def _link_Index(self, e: A.Index, base: A.Expr) -> A.Expr:
         index = self.expr(e.index)

@@ -5,6 +5,7 @@ Every pass is ``run(program, ctx) -> bool`` (True if it changed anything) and is
 that broke it.  The pipelines (docs/ir.md explains the order):
 
 * without flow control (ps_2_0 / ps_2_a / ps_2_b): specialise, cleanup*, loopcount, cleanup*, unroll, cleanup*,
+  specialise, cleanup*,
   ifconvert, cleanup*, dotrows, selects, powsplit, peephole, madfuse, modifiers, cleanup*, schedule.  No If
   or Loop survives.
 * with flow control (ps_3_0): the same without schedule, but unroll only takes the loops fxc
@@ -53,7 +54,9 @@ def pipeline_for(profile: str | Profile) -> list:
     """The stages for ``profile`` (a name or a Profile): pass modules, or tuples of modules run to a
     fixed point."""
     facts = _profile(profile)
-    stages: list = [specialise, CLEANUP, loopcount, CLEANUP, unroll, CLEANUP]  # with flow control: fxc's choice
+    # with flow control: fxc's choice; specialise again once unrolling and folding have made a
+    # uniform array read by the loop counter (lightDir[i]) a read of one known element
+    stages: list = [specialise, CLEANUP, loopcount, CLEANUP, unroll, CLEANUP, specialise, CLEANUP]
     stages += [ifconvert, CLEANUP, dotrows, selects, powsplit, peephole, madfuse, modifiers, CLEANUP]
     if facts.rules.vectorise:
         stages += [vectorise, CLEANUP]
