@@ -457,7 +457,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     outputs = planned_outputs(args, ("output", "npy", "heatmap"))
     scene = load_scene_or_fail(args.scene)
     result = runscene.run_scene(scene, profile=args.profile, precision=args.precision,
-                                defines=parse_defines(args.define), specialise=args.specialise)
+                                defines=parse_defines(args.define), specialise=args.specialise, ub=args.ub)
     print_warnings(result.warnings)
     write_images(outputs, result.color, heat=(result.executed, result.texture_reads))
     print(f"{args.scene}: ran {scene.shader_path.name} as {result.profile} ({result.profile_reason}), "
@@ -638,6 +638,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--specialise", action="store_true",
                    help="run the program specialised on the scene's uniforms (as budget --scene counts it); "
                         "it draws the same pixels")
+    p.add_argument("--ub", choices=("d3d9", "gpu"), default="d3d9",
+                   help="results GLSL leaves undefined: d3d9 (default: sqrt/log/pow of |x|, normalize(0) = 0, "
+                        "NaN through min/max) or gpu (llvmpipe: NaN, and min/max drop a NaN); budget warns where they occur")
     p.add_argument("-D", dest="define", action="append", metavar="NAME[=VALUE]", help="predefine a macro")
     p.set_defaults(func=cmd_run)
 

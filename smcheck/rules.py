@@ -121,6 +121,14 @@ _OTHER_RULES = {
     "E-gl-compile": "the GL driver refused to compile the shader",
     "E-gl-link": "the GL driver refused to link the program",
     "E-gl-missing": "no usable OpenGL driver",
+    # undefined behaviour (smcheck/ir/ub.py): D3D9 and GL drivers give different results
+    "W-ub-sqrt-negative": "sqrt or inversesqrt of a value that may be negative",
+    "W-ub-log-negative": "log or log2 of a value that may be negative",
+    "W-ub-pow-negative": "pow of a base that may be negative",
+    "W-ub-normalize-zero": "normalize of a vector that may be zero",
+    "W-ub-atan-zero": "atan(y, x) where both may be zero",
+    "W-ub-division-by-zero": "division by a value that may be zero",
+    "W-ub-nan-minmax": "min or max of a value that may be NaN",
     # configuration and suppressions
     "E-config": "bad smcheck configuration",
     "E-config-syntax": "TOML syntax error in the smcheck configuration",

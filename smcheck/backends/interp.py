@@ -48,6 +48,7 @@ import numpy as np
 from smcheck.ir import nodes as ir
 from smcheck.diagnostics import SmcheckError
 from smcheck.ir.ops import OPS, TEXTURE_OPS
+from smcheck.ir.ops import _dot as _dot_product
 from smcheck.backends.limits import GUARD_LIMITS, Limits  # noqa: F401  (part of this module's interface)
 from smcheck.backends.precision import PrecisionMode, precision_mode
 
@@ -178,13 +179,29 @@ class _Ctx:
 Step = Callable[[_Ctx], "np.ndarray | None"]
 
 
+#: The conventions for what GLSL leaves undefined (``smcheck run --ub``): "d3d9" runs the op
+#: table's evaluators (D3D9 hardware: rsq, log and pow take |x|, normalize(0) = 0, a NaN goes
+#: through min/max); "gpu" what GL drivers (llvmpipe) give: NaN for sqrt, inversesqrt, log and pow
+#: of a negative and for normalize of a zero vector, and min/max return the other operand of a NaN.
+UB_CONVENTIONS = ("d3d9", "gpu")
+_GPU_EVALUATORS: dict[str, Callable] = {
+    "rsq": lambda xp, a: 1.0 / xp.sqrt(a),
+    "log": lambda xp, a: xp.log2(a),
+    "pow": lambda xp, a, b: xp.where(a < 0, xp.nan, xp.power(xp.abs(a), b)),
+    "nrm": lambda xp, a: a * (1.0 / xp.sqrt(_dot_product(xp, a, a))),
+    "min": lambda xp, a, b: xp.fmin(a, b),
+    "max": lambda xp, a, b: xp.fmax(a, b),
+}
+
+
 class _Compiler:
     """Turns IR items into closures; one instance per run (it captures that run's data)."""
 
     def __init__(self, program: ir.Program, mode: PrecisionMode, quad: int, limits: Limits,
                  uniforms: dict[str, np.ndarray], samplers: Mapping[str, object],
-                 derivatives: str, skip: "Skip | None" = None):
+                 derivatives: str, skip: "Skip | None" = None, ub: str = "d3d9"):
         self.program = program
+        self.evaluators = _GPU_EVALUATORS if ub == "gpu" else {}
         self.skip = skip or Skip()
         self.mode = mode
         self.dtype = mode.dtype
@@ -255,7 +272,7 @@ class _Compiler:
                    "output": self.output}.get(op)
         if special is not None:
             return special(inst), False
-        evaluate = OPS[op].evaluate
+        evaluate = self.evaluators.get(op, OPS[op].evaluate)
         if evaluate is None:
             raise SmcheckError.at(inst.span, f"the interpreter cannot execute op '{op}'")
         return self.alu(inst, evaluate), False
@@ -793,7 +810,8 @@ def run(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Mapping
         samplers: Mapping[str, object], *, precision: str = "fp32", quad_layout: bool = True,
         limits: Limits | None = None, covered: np.ndarray | None = None, lanes: int | None = None,
         honour_partial: bool = True, tile_lanes: int = TILE_LANES,
-        derivatives: str = "fine", backend: str | None = None, skip: Skip | None = None) -> RunResult:
+        derivatives: str = "fine", backend: str | None = None, skip: Skip | None = None,
+        ub: str = "d3d9") -> RunResult:
     """Run ``program`` for every lane.
 
     ``inputs`` maps varying names to ``(width, lanes)`` arrays (``(lanes,)`` for scalars) in quad
@@ -807,8 +825,11 @@ def run(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Mapping
     results; programs or modes it does not cover, or a missing numba, run on numpy and say so in
     ``RunResult.fallback_reason``); None reads ``$SMCHECK_BACKEND``, else 'numpy'.  ``skip``
     switches the numpy backend's work savings off one by one (for benchmarks; results are the
-    same either way).
+    same either way).  ``ub`` is the convention for undefined results (:data:`UB_CONVENTIONS`;
+    "gpu" runs on numpy).
     """
+    if ub not in UB_CONVENTIONS:
+        raise SmcheckError.at(None, f"ub must be one of {UB_CONVENTIONS}, not {ub!r}")
     if derivatives not in ("coarse", "fine"):
         raise SmcheckError.at(None, f"derivatives must be 'coarse' or 'fine', not {derivatives!r}")
     backend = backend or os.environ.get("SMCHECK_BACKEND") or "numpy"
@@ -823,10 +844,10 @@ def run(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Mapping
         raise SmcheckError.at(None, f"{n} lanes is not a whole number of 2x2 quads")
     covered = np.ones(n, bool) if covered is None else np.asarray(covered, bool).reshape(n)
     compiler = _Compiler(program, mode, quad, limits, _prepare_uniforms(program, uniforms, mode),
-                         samplers, derivatives, skip)
+                         samplers, derivatives, skip, ub)
     result = _empty_result(program, n, mode, covered, limits)
     if backend == "numba":
-        reason = _numba_obstacle(program, mode, samplers, quad)
+        reason = _numba_obstacle(program, mode, samplers, quad) if ub == "d3d9" else "--ub gpu runs on numpy"
         if reason is None:
             from smcheck.backends import interp_numba
 

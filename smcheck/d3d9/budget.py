@@ -87,7 +87,10 @@ def check_compiled(compiled: Compiled, file: str | None = None, *, with_scene: b
     of ``main``, as compilers point at the function whose body is too large; limits with a
     source line (a dependent read, a feature) keep theirs.
     """
-    diagnostics = [*compiled.frontend.sink.items, *(compiled.scene_diagnostics if with_scene else ())]
+    from smcheck.ir.ub import undefined_behaviour
+
+    diagnostics = [*compiled.frontend.sink.items, *(compiled.scene_diagnostics if with_scene else ()),
+                   *undefined_behaviour(compiled.program)]
     result = BudgetResult(file or compiled.filename, compiled.profile.name, compiled.profile_reason,
                           diagnostics=diagnostics, sources=dict(compiled.sources), **scene_fields)
     try:

@@ -252,13 +252,14 @@ def program_inputs(program: ir.Program, scene: Scene, lanes) -> dict[str, np.nda
 def run_scene(scene: Scene, *, profile: str | None = None, precision: str | None = None,
               shader_override: str | Path | None = None, defines: Mapping[str, str] | None = None,
               specialise: bool = False, skip: SceneSkip | None = None,
-              backend: str | None = None) -> SceneRun:
+              backend: str | None = None, ub: str = "d3d9") -> SceneRun:
     """Run ``scene``'s shader in the interpreter; see the module docstring for the steps.
 
     ``specialise=False`` (the default) runs the generic program, the one ``smcheck budget``
     counts; ``specialise=True`` the scene-specialised one (``smcheck budget --scene``'s second
     column).  ``skip`` switches savings off for measurement (:class:`SceneSkip`).  ``backend``
-    is the interpreter's ('numpy' or 'numba'; None: ``$SMCHECK_BACKEND``, else numpy).
+    is the interpreter's ('numpy' or 'numba'; None: ``$SMCHECK_BACKEND``, else numpy); ``ub``
+    its convention for undefined results ('d3d9' or 'gpu', ``interp.UB_CONVENTIONS``).
     """
     from smcheck.backends import interp
     from smcheck.scene.raster import rasterize
@@ -282,7 +283,7 @@ def run_scene(scene: Scene, *, profile: str | None = None, precision: str | None
     with np.errstate(all="ignore"):  # 1/0 = inf and 0*inf = nan are shader semantics, not warnings
         result = interp.run(program, program_inputs(program, scene, lanes), uniform_registers(program, scene.uniforms),
                             samplers, precision=mode, covered=lanes.covered, derivatives=DERIVATIVES,
-                            skip=skip.interpreter_skip(), backend=backend)
+                            skip=skip.interpreter_skip(), backend=backend, ub=ub)
     clock.lap("interpret")
     run = _images(result, lanes, compiled, clock.laps["interpret"])
     run.specialised = specialise
