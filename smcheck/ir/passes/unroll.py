@@ -9,8 +9,9 @@ Gaussian kernel of ``v120_const_arrays_kernel`` but keeps the 7-trip loop of
 the cost model charges).  A loop fxc must unroll but cannot count is refused as fxc refuses it.
 
 A loop with a known trip count (or a known bound, ``max_trips``) is replaced by that many copies of
-its body and continuing block, each with fresh Values.  A loop whose count cannot be known is a
-located error, worded as Microsoft's compiler words it (X3511).
+its body and continuing block, each with fresh Values.  A loop whose count cannot be known, or
+whose copies (nested loops' included) would exceed ``MAX_UNROLLED_SIZE`` items, is a located error,
+worded as Microsoft's compiler words it (X3511).
 
 ``break`` and ``continue`` become predication: a local ``active`` (cleared by break) and ``go``
 (this iteration still running) guard every statement with an effect (stores, texkill, nested
@@ -48,6 +49,10 @@ from smcheck.ir.passes.util import (
 NAME = "unroll"
 PS30_UNROLL_TRIPS = 3  # measured: 2 trips unrolled by fxc, 4, 7 and 11 kept as rep
 MAX_UNROLL = 1024  # iterations; beyond this fxc gives up as well
+#: IR items one unrolled loop may become, nested loops' copies included: 32 times the largest
+#: profile's 512 instruction slots.  Per-loop trip limits alone let ``for (i < 64) for (j < 64)``
+#: grow to 4096 copies, which the later passes take minutes over; fxc gives up on those too.
+MAX_UNROLLED_SIZE = 16384
 X3511 = "unable to unroll loop, loop does not appear to terminate in a timely manner"
 
 
@@ -98,12 +103,21 @@ def unroll(loop: Loop, program: ir.Program) -> list:
         raise SmcheckError.at(loop.span, X3511, code="X3511")
     if count > MAX_UNROLL:
         raise SmcheckError.at(loop.span, f"{X3511} ({count} iterations)", code="X3511")
+    size = count * (_size(loop.body) + _size(loop.continuing))
+    if size > MAX_UNROLLED_SIZE:
+        raise SmcheckError.at(loop.span, f"{X3511} ({count} iterations of a body that unrolls to {size} "
+                              f"instructions in all, more than {MAX_UNROLLED_SIZE})", code="X3511")
     if not contains(loop.body, (Break, Continue, Return)) and not contains(loop.continuing, (Break,), into_loops=False):
         items: list = []
         for _ in range(count):
             items += clone_block(loop.body, {}).items + clone_block(loop.continuing, {}).items
         return items
     return _unroll_masked(loop, count, program)
+
+
+def _size(block: Block) -> int:
+    """The IR items in ``block``, nested blocks included (inner loops are already unrolled)."""
+    return sum(1 for _ in ir.walk(block))
 
 
 def _unroll_masked(loop: Loop, count: int, program: ir.Program) -> list:
