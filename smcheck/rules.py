@@ -111,6 +111,7 @@ _OTHER_RULES = {
     "E-usage": "a bad option value",
     "E-missing-dependency": "an optional package that is not installed",
     "E-scene-file": "a scene's file that cannot be used",
+    "E-scene-access": "a scene's file outside the folders it may read, or not a regular file",
     "E-scene-key": "unknown key in a scene file",
     "E-scene-limit": "a scene larger than the limit",
     "E-scene-missing": "a required scene key is missing",
@@ -124,6 +125,14 @@ _OTHER_RULES = {
     "E-gl-compile": "the GL driver refused to compile the shader",
     "E-gl-link": "the GL driver refused to link the program",
     "E-gl-missing": "no usable OpenGL driver",
+    # undefined behaviour (smcheck/ir/ub.py): D3D9 and GL drivers give different results
+    "W-ub-sqrt-negative": "sqrt or inversesqrt of a value that may be negative",
+    "W-ub-log-negative": "log or log2 of a value that may be negative",
+    "W-ub-pow-negative": "pow of a base that may be negative",
+    "W-ub-normalize-zero": "normalize of a vector that may be zero",
+    "W-ub-atan-zero": "atan(y, x) where both may be zero",
+    "W-ub-division-by-zero": "division by a value that may be zero",
+    "W-ub-nan-minmax": "min or max of a value that may be NaN",
     # configuration and suppressions
     "E-config": "bad smcheck configuration",
     "E-config-syntax": "TOML syntax error in the smcheck configuration",
