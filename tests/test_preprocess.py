@@ -207,14 +207,24 @@ def test_redefinition():
 
 
 @pytest.mark.parametrize("src, column", [
-    ("#define GL_FOO 1", 9), ("#define MY__NAME 1", 9), ("#define __VERSION__ 3", 9),
+    ("#define GL_FOO 1", 9), ("#version 100\n#define MY__NAME 1", 9), ("#define __VERSION__ 3", 9),
     ("#undef GL_ES", 8), ("#undef __LINE__", 8), ("#define defined 1", 9),
 ])
 def test_reserved_macro_names(src, column):
     _, sink = run(src + "\n")
     line, col, message = only_error(sink)
-    assert (line, col) == (1, column)
+    assert (line, col) == (src.count("\n") + 1, column)
     assert "reserved" in message or "defined" in message
+
+
+def test_double_underscore_names_outside_es_100_are_a_warning_and_defined():
+    # glslang: an error only in ES < 3.00; glumpy's include guards are _GLUMPY__CONSTANTS__
+    pre, sink = run("#version 120\n#define A__B 2\nint y = A__B;\n")
+    assert not sink.errors
+    [warning] = sink.items
+    assert warning.severity == "warning" and (warning.span.line, warning.span.column) == (2, 9)
+    assert "A__B" in warning.message and "reserved" in warning.message
+    assert out_lines(pre)[2].split() == ["int", "y", "=", "2", ";"]
 
 
 def test_undef():
@@ -264,9 +274,12 @@ def test_command_line_define_can_be_overridden_only_with_the_same_body():
 
 def test_command_line_function_like_define_and_reserved_name():
     assert body("int y = TWICE(3);", defines={"TWICE(x)": "(2 * x)"}) == "int y = (2 * 3);"
-    _, sink = run("void main() {}\n", {"A__B": "1"})
+    _, sink = run("#version 100\nvoid main() {}\n", {"A__B": "1"})
     [diag] = sink.errors
     assert diag.span is None and diag.message.startswith("-D A__B=1: ") and "reserved" in diag.message
+    _, sink = run("void main() {}\n", {"A__B": "1"})
+    [diag] = sink.items
+    assert diag.severity == "warning" and diag.message.startswith("-D A__B=1: ")
 
 
 def test_supported_extensions_are_predefined_macros():

@@ -53,6 +53,11 @@ def predefined_macros(version: int, es: bool) -> dict[str, str]:
         macros["GL_ES"] = "1"
     macros.update((name, "1") for name in SUPPORTED_EXTENSIONS["es" if es else "desktop"])
     return macros
+
+
+#: the predefined names with ``__``: redefining one stays an error in every version
+PREDEFINED_NAMES = frozenset({"__LINE__", "__FILE__", "__VERSION__"})
+
 # An expansion that produces more tokens than this (for one line or directive) is cut off: the only
 # way to get there is exponential macro nesting, and we must not hang on it.
 EXPANSION_TOKEN_LIMIT = 200_000
@@ -773,11 +778,24 @@ class _Preprocessor:
         if name.text == "defined":
             self._error(name, "'defined' cannot be used as a macro name", "E-pp-reserved")
             return False
-        if (name.text.startswith("GL_") and not command_line) or "__" in name.text:
-            reason = "start with 'GL_'" if name.text.startswith("GL_") else "contain '__'"
-            self._error(name, f"cannot #{directive} '{name.text}': macro names that {reason} are reserved",
+        if name.text.startswith("GL_") and not command_line:
+            self._error(name, f"cannot #{directive} '{name.text}': macro names that start with 'GL_' are reserved",
                         "E-pp-reserved")
             return False
+        if "__" in name.text:
+            return self._check_double_underscore(name, directive)
+        return True
+
+    def _check_double_underscore(self, name: _Tok, directive: str) -> bool:
+        """Names with ``__`` are reserved, but like glslang only ES 1.00 and the predefined names make that
+        an error; elsewhere it is a warning (glumpy's include guards are ``_GLUMPY__CONSTANTS__``)."""
+        message = f"cannot #{directive} '{name.text}': macro names that contain '__' are reserved"
+        if name.text in PREDEFINED_NAMES or (self.es and self.version < 300):
+            self._error(name, message, "E-pp-reserved")
+            return False
+        warning = f"macro names that contain '__' are reserved: '{name.text}'"
+        span = self._span(name)
+        self.sink.warning(span, (self.synthetic_context if span is None else "") + warning, code="W-pp-reserved")
         return True
 
     def _parse_parameters(self, name: _Tok, tokens: list[_Tok]) -> tuple[tuple[str, ...], int] | None:
