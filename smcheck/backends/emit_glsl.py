@@ -199,11 +199,22 @@ class _Emitter:
         p = self.program
         lines = [f"in {glsl_type(info.width)} {name};" for name, info in p.inputs.items() if info.builtin is None]
         lines += [self.uniform_declaration(info) for info in p.uniforms.values()]
-        lines += [f"uniform {SAMPLER_TYPES[info.dim]} {name};" for name, info in p.samplers.items()]
+        lines += self.sampler_declarations()
         for target, width in sorted(p.outputs.items()):
             if target != "depth":
                 lines.append(f"layout(location = {self.location(target)}) out {glsl_type(width)} {self.target(target)};")
         return lines
+
+    def sampler_declarations(self) -> list[str]:
+        """One line per sampler; the elements ``ts[0]``, ``ts[1]`` … of a sampler array become ``ts[N]``."""
+        sizes: dict[str, int] = {}
+        dims: dict[str, str] = {}
+        for name, info in self.program.samplers.items():
+            base, _, index = name.partition("[")
+            sizes[base] = max(sizes.get(base, 0), int(index.rstrip("]")) + 1 if index else 0)
+            dims[base] = info.dim
+        return [f"uniform {SAMPLER_TYPES[dims[base]]} {base}{f'[{size}]' if size else ''};"
+                for base, size in sizes.items()]
 
     def uniform_declaration(self, info: ir.UniformInfo) -> str:
         if "." in info.name or "[" in info.name:

@@ -125,6 +125,8 @@ class ExpressionLowering(Builder):
             index = self.computed_constant_index(e.index)
         dynamic = const_values(index) is None
         base_ty = e.base.ty
+        if base_ty.is_sampler:
+            return self.sampler_element(e, index)
         if dynamic and isinstance(e.base, A.Name) and e.base.ref.kind == "uniform" and base_ty.is_array:
             element = base_ty.element()
             if element.kind == "struct":
@@ -156,6 +158,16 @@ class ExpressionLowering(Builder):
         if isinstance(base, list):
             return base[i]
         return compose(Src(Value(base.width), (i,)), base)
+
+    def sampler_element(self, e: A.Index, index: Src) -> SamplerRef:
+        """``ts[1]`` of ``uniform sampler2D ts[N]``: the sampler named ``ts[1]``, a register of its own
+        (fxc gives the array N consecutive s# and needs a literal index, X3512)."""
+        array = self.rvalue(e.base)
+        values = const_values(index)
+        if values is None:
+            raise self.fail("a sampler array must be indexed by a constant expression: D3D9 has no "
+                            "indexed sampler registers", e.index)
+        return SamplerRef(f"{array.name}[{int(values[0])}]", array.dim)
 
     def computed_constant_index(self, index: A.Expr) -> Src:
         """A constant expression's index computed by instructions (``W[N - 1]``): its value, so a

@@ -64,7 +64,10 @@ class StorageLowering(Builder):
                     self.store_tree(self.storage[sym], self.rvalue(d.init), sym.type)
 
     def declare_uniform(self, name: str, ty: Type) -> None:
-        if ty.is_sampler:
+        if ty.is_sampler and ty.is_array:
+            for i in range(ty.array):  # one register per element, as fxc's s0..s(N-1)
+                self.program.samplers[f"{name}[{i}]"] = ir.SamplerInfo(f"{name}[{i}]", _DIMS[ty.kind])
+        elif ty.is_sampler:
             self.program.samplers[name] = ir.SamplerInfo(name, _DIMS[ty.kind])
         elif ty.is_array and ty.element().kind == "struct":
             # one register file, element after element, each leaf in registers of its own (as
