@@ -66,7 +66,7 @@ def test_folder_without_shaders_names_the_folder(tmp_path, capsys):
     ("#version 999\n", "s.frag:1:10: error: unsupported GLSL version 999"),
     ("#version 330\nout vec4 c;\nvoid main() { uint u = 1u; c = vec4(float(u)); }\n",
      "s.frag:3:15: error: type 'uint' is not supported by smcheck"),
-    ("#version 330\nout vec4 c;\nuniform B { vec4 v; } b;\nvoid main() { c = b.v; }\n",
+    ("#version 330\nout vec4 c;\nin B { vec4 v; } b;\nvoid main() { c = b.v; }\n",
      "s.frag:3:1: error: interface blocks"),
     ("#define A0 x\n" + "".join(f"#define A{i} A{i - 1} A{i - 1}\n" for i in range(1, 40)) +
      "void main() { gl_FragColor = vec4(A39); }\n", "s.frag:41:35: error: macro expansion is too large"),
@@ -440,7 +440,7 @@ def test_input_block_message_names_in(tmp_path, capsys):
 
 
 def test_unsupported_block_gives_one_error(tmp_path, capsys):
-    text = "#version 330\nout vec4 c;\nuniform B { vec4 v; } b;\nvoid main() { c = b.v; }\n"
+    text = "#version 330\nout vec4 c;\nin B { vec4 v; } b;\nvoid main() { c = b.v; }\n"
     code, _, err = smcheck(capsys, "parse", shader(tmp_path, text))
     assert code == 1 and err.count("error:") == 1, err
 

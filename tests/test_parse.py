@@ -315,7 +315,9 @@ def test_keyword_prefixes_are_identifiers():
         ("uniform float f() { return 1.0; }", "1:1: error: qualifier 'uniform' is not allowed on a function return type"),
         ("void main() { uniform float a; }", "1:15: error: 'uniform' variables must be declared at global scope"),
         ("void main() { invariant a; }", "1:15: error: qualifier-only declarations are only allowed at global scope"),
-        ("uniform Block { vec4 a; } b;", "1:1: error: interface blocks ('uniform Name { ... };') are not supported by smcheck"),
+        ("uniform B { in float a; } b;", "1:13: error: qualifier 'in' is not allowed on a member of a 'uniform' block"),
+        ("uniform B { flat float a; } b;", "1:13: error: interpolation, 'centroid' and 'invariant' are not allowed on a uniform block member"),
+        ("void main() { uniform B { float a; } b; }", "1:15: error: uniform blocks must be declared at global scope"),
         ("in V { vec2 uv; } v;", "1:1: error: interface blocks ('in Name { ... };') are not supported by smcheck"),
         ("layout(std140) out O { vec4 c; };", "1:1: error: interface blocks ('out Name { ... };') are not supported by smcheck"),
         ("struct S { };", "1:1: error: a struct must have at least one member"),
@@ -682,7 +684,7 @@ def test_a_long_else_if_chain_is_a_chain():
 
 def test_interface_block_node_keeps_its_names():
     unit, sink = run("uniform B { vec4 v; float w, z; } b;\nin V { vec2 uv; };", version=330)
-    assert len(sink.errors) == 2
+    assert len(sink.errors) == 1  # the in block; uniform blocks are supported
     named, anonymous = unit.decls
     assert isinstance(named, A.InterfaceBlock) and (named.qualifiers.storage, named.block_name, named.instance) == ("uniform", "B", "b")
     assert [d.name for m in named.members for d in m.declarators] == ["v", "w", "z"]

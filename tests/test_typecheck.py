@@ -589,16 +589,36 @@ def test_hand_built_ast_is_checked():
 
 
 @pytest.mark.parametrize("header, body, message", [
-    ("out vec4 c;\nuniform B { vec4 v; } b;", "c = b.v;", "interface blocks ('uniform Name"),
-    ("out vec4 c;\nlayout(std140) uniform B { vec4 v; float w; };", "c = v * w;", "interface blocks ('uniform Name"),
     ("in V { vec2 uv; } v;\nout vec4 c;", "c = vec4(v.uv, 0.0, 1.0);", "interface blocks ('in Name"),
     ("out O { vec4 c; };", "c = vec4(1.0); c.x = 0.5;", "interface blocks ('out Name"),
-    ("out vec4 c;", "uniform B { vec4 v; } b; c = b.v;", "interface blocks ('uniform Name"),
+    ("out vec4 c;", "in V { vec4 v; } b; c = b.v;", "interface blocks ('in Name"),
 ])
 def test_an_unsupported_interface_block_gives_one_error(header, body, message):
     """Its names are declared with the error type, so their uses add no 'undeclared identifier'."""
     (only,) = errors(main_body(body, header, version="#version 330"))
     assert only.startswith(message)
+
+
+def test_a_uniform_block_declares_a_struct_uniform_or_its_members():
+    header = ("out vec4 c;\nlayout(std140) uniform B { uniform float k; layout(row_major) mat3 m; } b[2];\n"
+              "uniform G { highp vec2 scale; };")
+    typed = compile_ok(main_body("c = vec4(b[1].m * vec3(b[0].k), scale.x);", header, version="#version 330"))
+    instance, members = [d for d in typed.decls if isinstance(d, A.InterfaceBlock)]
+    (b,) = instance.declarators
+    assert (b.ref.kind, str(b.ref.type), b.ref.type.struct.fields[0]) == ("uniform", "B[2]", ("k", FLOAT))
+    assert [(d.name, d.ref.kind, str(d.ref.type)) for d in members.declarators] == [("scale", "uniform", "vec2")]
+
+
+@pytest.mark.parametrize("header, body, message", [
+    ("uniform B { vec4 v; } b;", "gl_FragColor = b.v;", "uniform blocks requires GLSL 1.40"),
+    ("#version 330\nuniform B { sampler2D s; } b;\nout vec4 c;", "c = vec4(1.0);", "a sampler cannot be a member"),
+    ("#version 330\nlayout(bogus) uniform B { float k; } b;\nout vec4 c;", "c = vec4(b.k);", "unknown layout qualifier 'bogus'"),
+    ("#version 330\nuniform B { float k; } b;\nout vec4 c;", "c = vec4(b.w);", "'w': no such field in struct 'B'"),
+])
+def test_uniform_block_errors(header, body, message):
+    version, _, rest = header.partition("\n") if header.startswith("#") else ("#version 120", "", header)
+    found = errors(main_body(body, rest, version=version))
+    assert found and message in found[0], found
 
 
 def test_an_interface_block_name_still_clashes():

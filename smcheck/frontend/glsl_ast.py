@@ -247,14 +247,20 @@ class QualifierDecl(Node):
 
 @dataclass(frozen=True)
 class InterfaceBlock(Node):
-    """``uniform B { vec4 v; } b;``: not supported by smcheck.  The parser reports it once; the
-    checker declares ``instance`` (or, for a block without one, each member) with the error type
-    so later uses stay silent."""
+    """``uniform B { vec4 v; } b;``.  The checker declares ``instance`` as a uniform of a struct
+    type with the members as fields (``b.v``), or, for a block without an instance name, each member
+    as a uniform of its own (``v``), and lists them, typed, in ``declarators``.  ``in`` / ``out``
+    blocks are not supported: the parser reports them once and their names get the error type, so
+    later uses stay silent."""
 
     qualifiers: Qualifiers
     block_name: str
     members: tuple[VarDecl, ...]
     instance: str | None = None
+    array_size: Expr | None = None  # "} b[2];"
+    array_span: Span | None = _token_span()
+    # after type checking: what the block declares (an annotation like ``ref``)
+    declarators: tuple[Declarator, ...] = field(default=(), compare=False, repr=False)
 
 
 @dataclass(frozen=True)

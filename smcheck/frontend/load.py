@@ -103,7 +103,7 @@ def shader_interface(unit) -> tuple[dict[str, str], dict[str, str], dict[str, st
     varyings: dict[str, str] = {}
     samplers: dict[str, str] = {}
     for decl in unit.decls:
-        if not isinstance(decl, A.VarDecl):
+        if not isinstance(decl, (A.VarDecl, A.InterfaceBlock)):
             continue
         for declarator in decl.declarators:
             sym = declarator.ref

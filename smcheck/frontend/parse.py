@@ -580,16 +580,38 @@ class _AstBuilder(Transformer_NonRecursive):
         return A.QualifierDecl(self._span(meta), qualifiers, tuple(str(n) for n in names))
 
     def interface_block(self, meta, children):
-        """Unsupported: one error here; the node lets the checker declare the block's names
-        (error-typed), so their uses add no 'undeclared identifier' errors."""
-        quals, block_name, *members, instance, _array = children
+        """A uniform block.  ``in`` / ``out`` blocks are unsupported: one error here; the node lets
+        the checker declare their names (error-typed), so their uses add no 'undeclared identifier'
+        errors."""
+        quals, block_name, *members, instance, array = children
         full = _FullType(tuple(quals), A.TypeSpec(self._span(meta), str(block_name)), self._span(meta))
         qualifiers = self._qualifiers(full)
         storage = qualifiers.storage or "uniform"
         span = self._span(meta)
-        self._error(span, f"interface blocks ('{storage} Name {{ ... }};') are not supported by smcheck", "E-unsupported")
+        if storage != "uniform":
+            self._error(span, f"interface blocks ('{storage} Name {{ ... }};') are not supported by smcheck",
+                        "E-unsupported")
+        for member in members:
+            self._check_block_member(member, storage)
         return A.InterfaceBlock(span, qualifiers, str(block_name), tuple(members),
-                                str(instance) if instance is not None else None)
+                                str(instance) if instance is not None else None,
+                                array_size=array.size if array is not None else None,
+                                array_span=array.span if array is not None else None)
+
+    def block_member(self, meta, children):
+        full, *declarators = children
+        return A.VarDecl(self._span(meta), self._qualifiers(full), full.type, tuple(declarators))
+
+    def _check_block_member(self, member: A.VarDecl, storage: str) -> None:
+        """A member may repeat the block's own storage qualifier (luma.gl writes ``uniform float
+        time;`` inside its uniform blocks) and have a layout; nothing else but a precision."""
+        quals = member.qualifiers
+        if quals.storage is not None and quals.storage != storage:
+            self._error(quals.span, f"qualifier '{quals.storage}' is not allowed on a member of "
+                                    f"a '{storage}' block", "E-qualifier")
+        if quals.interpolation or quals.centroid or quals.invariant:
+            self._error(quals.span, "interpolation, 'centroid' and 'invariant' are not allowed on a "
+                                    "uniform block member", "E-qualifier")
 
     def struct_specifier(self, meta, children):
         name, *members = children
@@ -714,6 +736,8 @@ class _AstBuilder(Transformer_NonRecursive):
             self._error(decl.qualifiers.span, f"'{decl.qualifiers.storage}' variables must be declared at global scope", "E-qualifier")
         elif isinstance(decl, A.QualifierDecl):
             self._error(span, "qualifier-only declarations are only allowed at global scope", "E-qualifier")
+        elif isinstance(decl, A.InterfaceBlock) and (decl.qualifiers.storage or "uniform") == "uniform":
+            self._error(span, "uniform blocks must be declared at global scope", "E-qualifier")
             decl = None
         if decl is None:
             return A.ExprStmt(span, None)

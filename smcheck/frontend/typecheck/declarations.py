@@ -35,6 +35,7 @@ _UNSUPPORTED_TYPES = {"uint", "uvec2", "uvec3", "uvec4", "sampler1D", "sampler1D
 # The symbol kind an unsupported interface block's names get, by the block's storage qualifier.
 _BLOCK_SYMBOL_KIND = {"uniform": "uniform", "in": "input", "varying": "input", "out": "output"}
 _KNOWN_LAYOUTS = {"location", "index", "origin_upper_left", "pixel_center_integer"}
+_BLOCK_LAYOUTS = {"std140", "shared", "packed", "row_major", "column_major", "binding", "offset", "align"}
 
 
 class DeclarationChecker(CheckerBase):
@@ -178,8 +179,52 @@ class DeclarationChecker(CheckerBase):
         return decl
 
     def _interface_block(self, block: A.InterfaceBlock) -> A.InterfaceBlock:
-        """The parser already reported the block as unsupported; its names get the error type, so
-        ``b.v`` (or ``v`` for a block without an instance name) adds no further message."""
+        """A uniform block is a uniform struct named by its instance (``b.v``; an instance array is an
+        array of structs), or, without an instance name, one uniform per member (``v``): D3D9 has no
+        buffers, and fxc gives the members constant registers as it does plain uniforms."""
+        if (block.qualifiers.storage or "uniform") != "uniform":
+            return self._unsupported_block(block)
+        self._require_desktop(140, block.span, "uniform blocks")
+        self._check_block_layouts(block)
+        fields = tuple(replace(m, qualifiers=replace(m.qualifiers, storage=None, layout=())) for m in block.members)
+        struct_ty, typed = self._struct_decl(A.StructDecl(block.span, None, fields))
+        struct_ty = Type("struct", struct=StructType(block.block_name, struct_ty.struct.fields))
+        for name, ty in struct_ty.struct.fields:
+            if _contains_sampler(ty):
+                self.error(block.span, f"'{name}': a sampler cannot be a member of a uniform block")
+        if block.instance is None:
+            declarators = tuple(self._block_member_uniform(member, d, struct_ty.struct)
+                                for member in typed.fields for d in member.declarators)
+        else:
+            declarators = (self._block_instance(block, struct_ty),)
+        return replace(block, members=typed.fields, declarators=declarators)
+
+    def _block_instance(self, block: A.InterfaceBlock, struct_ty: Type) -> A.Declarator:
+        ty, typed_size = struct_ty, None
+        if block.array_size is not None:
+            size, typed_size = self.array_size(block.array_size, block.array_span)
+            ty = replace(struct_ty, array=size) if size is not None else ERROR
+        symbol = Symbol(block.instance, "uniform", ty, block.span)
+        self.declare(block.instance, symbol, block.span)
+        return A.Declarator(block.span, block.instance, array_size=typed_size, ref=symbol)
+
+    def _block_member_uniform(self, member: A.VarDecl, d: A.Declarator, struct: StructType) -> A.Declarator:
+        ty = struct.field(d.name) or ERROR
+        precision = self.effective_precision(ty, member.qualifiers.precision or member.type.precision)
+        symbol = Symbol(d.name, "uniform", ty, d.span, precision)
+        self.declare(d.name, symbol, d.span)
+        return replace(d, ref=symbol)
+
+    def _check_block_layouts(self, block: A.InterfaceBlock) -> None:
+        """Packing and matrix-order layouts change nothing in D3D9 constant registers: accepted."""
+        layouts = [*block.qualifiers.layout, *(lay for m in block.members for lay in m.qualifiers.layout)]
+        for lay in layouts:
+            if lay.name not in _BLOCK_LAYOUTS:
+                self.error(lay.span, f"unknown layout qualifier '{lay.name}' on a uniform block")
+
+    def _unsupported_block(self, block: A.InterfaceBlock) -> A.InterfaceBlock:
+        """The parser already reported an ``in`` / ``out`` block as unsupported; its names get the
+        error type, so ``b.v`` (or ``v`` for a block without an instance name) adds no further message."""
         kind = _BLOCK_SYMBOL_KIND.get(block.qualifiers.storage or "uniform", "global")
         if block.instance is not None:
             names = [(block.instance, block.span)]

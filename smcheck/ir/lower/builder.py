@@ -115,7 +115,7 @@ class Builder:
         if main is None:
             raise SmcheckError.at(Span(self.program.file, 1, 1), "no 'main' function", code="E-main")
         for decl in self.unit.decls:
-            if isinstance(decl, A.VarDecl):
+            if isinstance(decl, (A.VarDecl, A.InterfaceBlock)):
                 self.global_decl(decl)
         self.span = main.span
         self.inline_body(main, [], main.span)
@@ -162,7 +162,7 @@ class Builder:
         return value if value.width == 1 else make_src(value.ref, value.components[:1], value.neg, value.abs)
 
     if TYPE_CHECKING:  # provided by the construct mixins; declared here for type checkers
-        def global_decl(self, decl: A.VarDecl) -> None: ...
+        def global_decl(self, decl: A.VarDecl | A.InterfaceBlock) -> None: ...
         def emit_outputs(self, span: Span | None) -> None: ...
         def new_storage(self, name: str, ty: Type, span: Span | None = None) -> Any: ...
         def symbol_storage(self, sym: A.Symbol, node: A.Node) -> Any: ...

@@ -127,18 +127,18 @@ class ExpressionLowering(Builder):
         base_ty = e.base.ty
         if base_ty.is_sampler:
             return self.sampler_element(e, index)
-        if dynamic and isinstance(e.base, A.Name) and e.base.ref.kind == "uniform" and base_ty.is_array:
+        uniform = _uniform_path(e.base) if dynamic else None
+        if uniform is not None and base_ty.is_array:
             element = base_ty.element()
             if element.kind == "struct":
-                return self.uniform_tree(e.base.ref.name, element, 0,
-                                         self.scaled_index(index, _registers(element), 0))
+                return self.uniform_tree(uniform, element, 0, self.scaled_index(index, _registers(element), 0))
             reg = self.scaled_index(index, element.cols, 0)
             cols = [self.emit("uniform", (reg if c == 0 else self.scaled_index(reg, 1, c),), element.rows,
-                              name=e.base.ref.name, register=0) for c in range(element.cols)]
+                              name=uniform, register=0) for c in range(element.cols)]
             return Mat(cols) if element.is_matrix else cols[0]
-        if dynamic and isinstance(e.base, A.Name) and e.base.ref.kind == "uniform" and base_ty.is_matrix:
+        if uniform is not None and base_ty.is_matrix:
             # m[k] of a uniform matrix: its column registers at a run-time offset
-            return self.emit("uniform", (index,), base_ty.rows, name=e.base.ref.name, register=0)
+            return self.emit("uniform", (index,), base_ty.rows, name=uniform, register=0)
         if dynamic and isinstance(e.base, A.Name) and not base_ty.is_vector:
             place = self.storage.get(_key(e.base.ref)) or self.symbol_storage(e.base.ref, e.base)
             if isinstance(place, ArrPlace):
@@ -366,6 +366,17 @@ class ExpressionLowering(Builder):
         if isinstance(a, dict):
             return {k: self.select_tree(cond, a[k], b[k]) for k in a}
         raise self.fail("cannot select between these values")
+
+
+def _uniform_path(e: A.Expr) -> str | None:
+    """The register table a uniform (or a field of a uniform struct, ``lighting.lights``) is
+    declared as; None for anything else."""
+    if isinstance(e, A.Name):
+        return e.ref.name if e.ref is not None and e.ref.kind == "uniform" else None
+    if isinstance(e, A.Field) and e.swizzle is None:
+        base = _uniform_path(e.base)
+        return f"{base}.{e.name}" if base is not None and "[" not in base else None
+    return None
 
 
 def _contains_loop(node: A.Node, seen: set | None = None) -> bool:

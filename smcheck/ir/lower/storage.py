@@ -45,7 +45,7 @@ class StorageLowering(Builder):
     """Declarations' storage, the program's interface tables, loads and stores, l-values."""
 
     # -------------------------------------------------------------- declarations and storage
-    def global_decl(self, decl: A.VarDecl) -> None:
+    def global_decl(self, decl: A.VarDecl | A.InterfaceBlock) -> None:
         for d in decl.declarators:
             sym = d.ref
             if sym is None:
