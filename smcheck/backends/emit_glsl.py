@@ -168,6 +168,22 @@ def float_literal(value: float) -> str:
     return f"({text})" if text.startswith("-") else text
 
 
+def _grouped_elements(types: dict[str, str]) -> dict[str, str]:
+    """Declarations by name: the elements ``v[0]``, ``v[1]`` … of a sampler array, a varying array or
+    a matrix varying's columns (one IR table entry each) become one array ``v[2]``.
+
+        >>> _grouped_elements({"uv": "vec2", "v[0]": "vec4", "v[1]": "vec4"})
+        {'uv': 'vec2', 'v[2]': 'vec4'}
+    """
+    sizes: dict[str, int] = {}
+    element_type: dict[str, str] = {}
+    for name, ty in types.items():
+        base, _, index = name.partition("[")
+        sizes[base] = max(sizes.get(base, 0), int(index.rstrip("]")) + 1 if index else 0)
+        element_type[base] = ty
+    return {f"{base}[{size}]" if size else base: element_type[base] for base, size in sizes.items()}
+
+
 # ================================================================ the emitter
 class _Emitter:
     def __init__(self, program: ir.Program):
@@ -197,7 +213,8 @@ class _Emitter:
 
     def declarations(self) -> list[str]:
         p = self.program
-        lines = [f"in {glsl_type(info.width)} {name};" for name, info in p.inputs.items() if info.builtin is None]
+        inputs = {name: glsl_type(info.width) for name, info in p.inputs.items() if info.builtin is None}
+        lines = [f"in {ty} {name};" for name, ty in _grouped_elements(inputs).items()]
         lines += [self.uniform_declaration(info) for info in p.uniforms.values()]
         lines += self.sampler_declarations()
         for target, width in sorted(p.outputs.items()):
@@ -206,15 +223,8 @@ class _Emitter:
         return lines
 
     def sampler_declarations(self) -> list[str]:
-        """One line per sampler; the elements ``ts[0]``, ``ts[1]`` … of a sampler array become ``ts[N]``."""
-        sizes: dict[str, int] = {}
-        dims: dict[str, str] = {}
-        for name, info in self.program.samplers.items():
-            base, _, index = name.partition("[")
-            sizes[base] = max(sizes.get(base, 0), int(index.rstrip("]")) + 1 if index else 0)
-            dims[base] = info.dim
-        return [f"uniform {SAMPLER_TYPES[dims[base]]} {base}{f'[{size}]' if size else ''};"
-                for base, size in sizes.items()]
+        samplers = {name: SAMPLER_TYPES[info.dim] for name, info in self.program.samplers.items()}
+        return [f"uniform {ty} {name};" for name, ty in _grouped_elements(samplers).items()]
 
     def uniform_declaration(self, info: ir.UniformInfo) -> str:
         if "." in info.name or "[" in info.name:

@@ -53,8 +53,8 @@ class StorageLowering(Builder):
             if sym.kind == "uniform":
                 self.declare_uniform(sym.name, sym.type)
             elif sym.kind == "input":
-                self.program.inputs[sym.name] = ir.InputInfo(sym.name, _width(sym.type, d),
-                                                             partial=sym.precision in ("lowp", "mediump"))
+                for name, width in _input_registers(sym.name, sym.type, d):
+                    self.program.inputs[name] = ir.InputInfo(name, width, partial=sym.precision in ("lowp", "mediump"))
             elif sym.kind == "output":
                 self.declare_output(sym, f"color{sym.location or 0}")
             elif sym.kind in ("global", "local") or sym.kind == "const" and _needs_storage(sym):
@@ -246,9 +246,15 @@ class StorageLowering(Builder):
         builtin = {"gl_FragCoord": "frag_coord", "gl_FrontFacing": "front_facing", "gl_PointCoord": "point_coord"}
         if sym.name in builtin:
             self.program.inputs.setdefault(sym.name, ir.InputInfo(sym.name, sym.type.rows, builtin[sym.name]))
-        if sym.type.is_array or sym.type.is_matrix or sym.type.kind == "struct":
+        if sym.type.kind == "struct" or sym.type.is_array and sym.type.element().is_matrix:
             raise self.fail(f"varying '{sym.name}' of type {sym.type} is not supported")
-        return self.cached(("input", sym.name), lambda: self.emit("input", (), sym.type.rows, name=sym.name))
+        if sym.type.is_array or sym.type.is_matrix:  # one interpolator per element or column
+            parts = [self.input_register(name, width) for name, width in _input_registers(sym.name, sym.type, None)]
+            return parts if sym.type.is_array else Mat(parts)
+        return self.input_register(sym.name, sym.type.rows)
+
+    def input_register(self, name: str, width: int) -> Src:
+        return self.cached(("input", name), lambda: self.emit("input", (), width, name=name))
 
     def uniform_value(self, name: str, ty: Type, register: int = 0) -> RValue:
         if ty.is_array and ty.element().kind == "struct":
@@ -326,7 +332,14 @@ def _registers(ty: Type) -> int:
     return ty.cols if ty.is_matrix else 1
 
 
-def _width(ty: Type, node) -> int:
+def _input_registers(name: str, ty: Type, node) -> list[tuple[str, int]]:
+    """The interpolators a varying takes, (name, width) each: an array one per element (``v[0]``,
+    ``v[1]`` …) and a matrix one per column (``m[0]`` …), as fxc gives them TEXCOORDn each."""
+    if ty.is_array and (ty.element().is_scalar or ty.element().is_vector):
+        return [(f"{name}[{i}]", ty.rows) for i in range(ty.array)]
+    if ty.is_matrix:
+        return [(f"{name}[{c}]", ty.rows) for c in range(ty.cols)]
     if not (ty.is_scalar or ty.is_vector):
-        raise SmcheckError.at(node.span, f"varyings of type {ty} are not supported", code="E-unsupported")
-    return ty.rows
+        raise SmcheckError.at(node.span if node is not None else None, f"varyings of type {ty} are not supported",
+                              code="E-unsupported")
+    return [(name, ty.rows)]
