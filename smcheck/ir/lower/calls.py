@@ -398,3 +398,28 @@ for _name in ("texture2DProjLod", "texture3DProjLod", "textureProjLod", "texture
     _BUILTINS[_name] = _texture("projlod")
 for _name in ("texture2DGradARB", "texture2DGradEXT", "textureCubeGradARB", "textureCubeGradEXT", "textureGrad"):
     _BUILTINS[_name] = _texture("grad")
+
+
+# ---------------------------------------------------------------- modf, isnan, isinf: fxc's forms
+def _modf(L: Builder, e: A.Call, a: list) -> Src:
+    """``modf(x, out i)``: ``i`` = trunc(x) (the whole part keeps x's sign), the result x - i."""
+    whole = L.truncate(a[0])
+    L.store_tree(L.lvalue(e.args[1]), whole, e.args[1].ty)
+    return L.emit("add", (a[0], negate(whole)), a[0].width)
+
+
+def _isnan(L: Builder, e: A.Call, a: list) -> Src:
+    """fxc assumes finite values and folds ``isnan`` to false (its listing keeps no test)."""
+    return const_src([0.0] * a[0].width)
+
+
+def _isinf(L: Builder, e: A.Call, a: list) -> Src:
+    """fxc's test per component: 1/x² is 0 only for an infinite x, ``cmp -(rcp x)², 1, 0``."""
+    def one(x: Src) -> Src:
+        r = L.emit("rcp", (x,), 1)
+        squared = L.emit("mul", (r, r), 1)
+        return L.emit("cmp", (negate(squared), const_src([1.0]), const_src([0.0])), 1)
+    return _per_component(L, a[0], one)
+
+
+_BUILTINS.update(modf=_modf, isnan=_isnan, isinf=_isinf)
