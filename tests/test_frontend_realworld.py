@@ -139,3 +139,14 @@ def test_glumpy_include_guards_compile_with_a_warning():
     assert fe.ok
     (warning,) = fe.sink.items
     assert warning.severity == "warning" and "_GLUMPY__CONSTANTS__" in warning.message
+
+
+# ---------------------------------------------------------------- global initialisers
+def test_a_desktop_global_may_start_from_a_uniform_but_not_in_es():
+    # three's Frei-Chen (#version 330): vec2 texel = vec2(1.0 / aspect.x, 1.0 / aspect.y); glslang agrees
+    body = "uniform vec2 aspect;\nvec2 texel = 1.0 / aspect;\nvoid main() { gl_FragColor = vec4(texel, 0.0, 1.0); }\n"
+    program = compiled("#version 120\n" + body)
+    assert pixel(program, uniforms={"aspect": [2.0, 4.0]}).tolist() == [0.5, 0.25, 0.0, 1.0]
+    es = compile_source("#version 100\nprecision mediump float;\n" + body, "t.frag")
+    assert [(d.span.line, d.message) for d in es.sink.errors] == [
+        (4, "initialiser of global 'texel' must be a constant expression")]

@@ -354,7 +354,8 @@ class DeclarationChecker(CheckerBase):
             return
         if kind == "const" and not is_constant(init):
             self.error(init.span, f"'{d.name}': const initialiser is not a constant expression", "E-const")
-        elif is_global and kind in ("global", "uniform") and not is_constant(init):
+        elif is_global and (kind == "uniform" or kind == "global" and self.es) and not is_constant(init):
+            # desktop GLSL lets a global start from uniforms (three's Frei-Chen: 1.0 / aspect), as glslang does
             self.error(init.span, f"initialiser of global '{d.name}' must be a constant expression", "E-const")
 
     def _output_location(self, decl: A.VarDecl, ty: Type) -> int | None:

@@ -40,15 +40,18 @@ def run(program: ir.Program, ctx: PassContext) -> bool:
         for element in range(local.array or 1):
             state[(local, element)] = [const_src([0.0])] * local.width
     mapping: dict[Value, Src] = {}
-    changed = _drop_self_stores(program.body)
+    changed, _ = _drop_self_stores(program.body)
     changed |= _walk(program.body, state, mapping)
     return substitute(program, mapping) or changed
 
 
-def _drop_self_stores(block: Block) -> bool:
+def _drop_self_stores(block: Block) -> tuple[bool, set]:
     """Delete ``store $x, %v`` where ``%v = load $x`` (whole slot, no modifier) earlier in this
-    block with no store to ``$x`` in between, nested blocks included."""
+    block with no store to ``$x`` in between, nested blocks included.  Also returns the locals the
+    block still stores to, gathered on the way: walking each nested block again for them made deep
+    nests quadratic (three's volume_render_shader1 ran for minutes)."""
     changed = False
+    stored: set = set()
     loaded: dict[Local, Value] = {}  # slot -> the value a whole load of it read, still current
     items = []
     for item in block.items:
@@ -60,14 +63,17 @@ def _drop_self_stores(block: Block) -> bool:
                 changed = True
                 continue
             loaded.pop(local, None)
+            stored.add(local)
         elif isinstance(item, (If, Loop)):
             for inner in (item.then, item.otherwise) if isinstance(item, If) else (item.body, item.continuing):
-                changed |= _drop_self_stores(inner)
-                for local in _stored_locals(inner):
+                inner_changed, inner_stored = _drop_self_stores(inner)
+                changed |= inner_changed
+                for local in inner_stored:
                     loaded.pop(local, None)
+                stored |= inner_stored
         items.append(item)
     block.items = items
-    return changed
+    return changed, stored
 
 
 def _stores_loaded_value(store: Inst, value: Value | None) -> bool:
