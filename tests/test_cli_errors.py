@@ -64,8 +64,8 @@ def test_folder_without_shaders_names_the_folder(tmp_path, capsys):
 @pytest.mark.parametrize("text, expected", [
     ("", "s.frag:1:1: error: missing 'void main()'"),
     ("#version 999\n", "s.frag:1:10: error: unsupported GLSL version 999"),
-    ("#version 330\nout vec4 c;\nvoid main() { uint u = 1u; c = vec4(float(u)); }\n",
-     "s.frag:3:15: error: type 'uint' is not supported by smcheck"),
+    ("#version 330\nout vec4 c;\nuniform sampler1D s;\nvoid main() { c = vec4(1.0); }\n",
+     "s.frag:3:9: error: type 'sampler1D' is not supported by smcheck"),
     ("#version 330\nout vec4 c;\nin B { vec4 v; } b;\nvoid main() { c = b.v; }\n",
      "s.frag:3:1: error: interface blocks"),
     ("#define A0 x\n" + "".join(f"#define A{i} A{i - 1} A{i - 1}\n" for i in range(1, 40)) +

@@ -8,7 +8,9 @@
   ``UNSUPPORTED`` with the reason.  They may live in ``tests/corpus/valid/`` or in
   ``tests/corpus/unsupported/``; either way the first error must be smcheck's own
   "not supported by smcheck" diagnostic at the listed position, and every error it reports must be
-  such a diagnostic (no cascade of ordinary type errors behind it).
+  such a diagnostic (no cascade of ordinary type errors behind it).  A construct the front end
+  accepts and the lowering refuses (``uint``: type-checked, so an uncalled helper costs nothing)
+  is looked for in the lowering's error.
 
 Example of an invalid corpus file::
 
@@ -44,7 +46,7 @@ class Unsupported:
 
 UNSUPPORTED = {
     "v130_tonemap_uint.frag": Unsupported(
-        7, 9, "'uint'",
+        22, 19, "'uint'",
         "D3D9 ps_2_x / ps_3_0 have no unsigned integers (only float registers and the i# loop "
         "counters), so uint arithmetic has no faithful lowering"),
 }
@@ -134,14 +136,28 @@ def test_invalid_shader_reports_the_annotated_error_first(path: Path):
 
 
 # ---------------------------------------------------------------- unsupported constructs
+def _unsupported_errors(path: Path):
+    """The front end's errors, or where it accepts the shader, the lowering's refusal."""
+    from smcheck.diagnostics import SmcheckError
+    from smcheck.pipeline import compile_program
+
+    result = load_shader(path)
+    if result.sink.errors:
+        return result, result.sink.errors
+    with pytest.raises(SmcheckError) as refused:
+        compile_program(result, "ps_3_0")
+    return result, refused.value.diagnostics
+
+
 @pytest.mark.parametrize("path", UNSUPPORTED_FILES, ids=_rel)
 def test_unsupported_construct_is_named(path: Path):
     expected = UNSUPPORTED[path.name]
-    result, first = _first_error(path)
+    result, errors = _unsupported_errors(path)
+    first = errors[0]
     assert (first.span.line, first.span.column) == (expected.line, expected.column), _report(result)
     assert first.code == "E-unsupported", _report(result)
     assert expected.construct in first.message and "not supported by smcheck" in first.message, _report(result)
-    cascade = [d for d in result.sink.errors if d.code != "E-unsupported"]
+    cascade = [d for d in errors if d.code != "E-unsupported"]
     assert not cascade, f"{_rel(path)}: errors behind the unsupported construct:\n{_report(result)}"
 
 

@@ -150,3 +150,37 @@ def test_a_desktop_global_may_start_from_a_uniform_but_not_in_es():
     es = compile_source("#version 100\nprecision mediump float;\n" + body, "t.frag")
     assert [(d.span.line, d.message) for d in es.sink.errors] == [
         (4, "initialiser of global 'texel' must be a constant expression")]
+
+
+# ---------------------------------------------------------------- uint
+BABYLON_UINT_HELPERS = """#version 330
+precision highp int;uint extractBits(uint value,int offset,int width) {return (value>>offset) & ((1u<<width)-1u);}
+int onlyBitPosition(uint value) {return (floatBitsToInt(float(value))>>23)-0x7f;}
+float uint2float(uint i) {return uintBitsToFloat(0x3F800000u | (i>>9u))-1.0;}
+out vec4 o;
+void main() { o = vec4(1.0); }
+"""
+
+
+def test_uint_helpers_that_are_never_called_cost_nothing():
+    """Babylon's helperFunctions include (verbatim): fxc compiles the shader, so must smcheck."""
+    program = compiled(BABYLON_UINT_HELPERS)
+    assert pixel(program).tolist() == [1.0, 1.0, 1.0, 1.0]
+
+
+def test_a_uint_that_runs_is_a_located_refusal():
+    error = refusal("#version 330\nuniform int n;\nout vec4 o;\n"
+                    "void main() { uint u = uint(n) >> 1u; o = vec4(float(u)); }\n")
+    (diag,) = error.diagnostics
+    assert (diag.span.line, diag.span.column, diag.code) == (4, 24, "E-unsupported")
+    assert "'uint'" in diag.message and "X3548" in diag.message
+
+
+def test_uint_typing_follows_glsl_130():
+    from smcheck.frontend.load import compile_source as check
+    assert check("#version 330\nout vec4 o;\nvoid main() { uint a = 1u; uvec2 b = uvec2(a) << 2;"
+                 " uint c = min(a, 3u) & ~a; o = vec4(float(c)); }\n", "t.frag").ok
+    wrong = check("#version 330\nout vec4 o;\nvoid main() { uint a = 1u; int b = 2; o = vec4(a + b); }\n", "t.frag")
+    assert [d.message.split(":")[0] for d in wrong.sink.errors] == ["wrong operand types"]
+    old = check("#version 120\nvoid main() { uint a; gl_FragColor = vec4(1.0); }\n", "t.frag")
+    assert "requires GLSL 1.30" in old.sink.errors[0].message

@@ -6,8 +6,8 @@ overloads when the module loads:
     genType mix(genType, genType, float)
       -> mix(float, float, float), mix(vec2, vec2, float), mix(vec3, vec3, float), ...
 
-Placeholders: ``genType`` / ``genIType`` / ``genBType`` run over sizes 1-4 (float..vec4,
-int..ivec4, bool..bvec4), ``vec`` / ``ivec`` / ``bvec`` over sizes 2-4, all placeholders on one
+Placeholders: ``genType`` / ``genIType`` / ``genUType`` / ``genBType`` run over sizes 1-4 (float..vec4,
+int..ivec4, uint..uvec4, bool..bvec4), ``vec`` / ``ivec`` / ``bvec`` over sizes 2-4, all placeholders on one
 line moving together.  Each group of lines carries an :class:`Availability` saying which GLSL
 versions (desktop 1.10-3.30, or ES 1.00) and extensions provide it; :func:`unavailable_reason`
 turns that into the diagnostic text the checker prints.
@@ -139,11 +139,15 @@ _FUNCTION_GROUPS: list[tuple[Availability, str]] = [
         genIType min(genIType, genIType)  genIType min(genIType, int)
         genIType max(genIType, genIType)  genIType max(genIType, int)
         genIType clamp(genIType, genIType, genIType)  genIType clamp(genIType, int, int)
+        genUType min(genUType, genUType)  genUType min(genUType, uint)
+        genUType max(genUType, genUType)  genUType max(genUType, uint)
+        genUType clamp(genUType, genUType, genUType)  genUType clamp(genUType, uint, uint)
         genType mix(genType, genType, genBType)
         genBType isnan(genType)  genBType isinf(genType)
     """),
     (Availability(since=330, es=False), """
         genIType floatBitsToInt(genType)  genType intBitsToFloat(genIType)
+        genUType floatBitsToUint(genType)  genType uintBitsToFloat(genUType)
     """),
     # 8.4 geometric
     (ALWAYS, """
@@ -225,9 +229,9 @@ _FUNCTION_GROUPS: list[tuple[Availability, str]] = [
 ]
 
 _SIGNATURE = re.compile(r"(\w+)\s+(\w+)\(([^)]*)\)")
-_PLACEHOLDER_SIZES = {"genType": (1, 2, 3, 4), "genIType": (1, 2, 3, 4), "genBType": (1, 2, 3, 4),
-                      "vec": (2, 3, 4), "ivec": (2, 3, 4), "bvec": (2, 3, 4)}
-_PLACEHOLDER_KIND = {"genType": "float", "genIType": "int", "genBType": "bool",
+_PLACEHOLDER_SIZES = {"genType": (1, 2, 3, 4), "genIType": (1, 2, 3, 4), "genUType": (1, 2, 3, 4),
+                      "genBType": (1, 2, 3, 4), "vec": (2, 3, 4), "ivec": (2, 3, 4), "bvec": (2, 3, 4)}
+_PLACEHOLDER_KIND = {"genType": "float", "genIType": "int", "genUType": "uint", "genBType": "bool",
                      "vec": "float", "ivec": "int", "bvec": "bool"}
 
 

@@ -88,6 +88,7 @@ class Expr(Node):
 @dataclass(frozen=True)
 class IntLit(Expr):
     value: int
+    unsigned: bool = False  # the 'u' suffix: a uint
     ty: Type | None = _annotation()
 
 

@@ -849,7 +849,7 @@ class _AstBuilder(Transformer_NonRecursive):
         return A.Name(self._span(meta), str(children[0]))
 
     def int_literal(self, meta, children):
-        return A.IntLit(self._span(meta), self._int_value(children[0]))
+        return A.IntLit(self._span(meta), self._int_value(children[0]), unsigned=str(children[0])[-1] in "uU")
 
     def float_literal(self, meta, children):
         tok = children[0]

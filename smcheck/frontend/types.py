@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-SCALAR_KINDS = ("float", "int", "bool")
+SCALAR_KINDS = ("float", "int", "uint", "bool")
 SAMPLER_KINDS = ("sampler2D", "samplerCube", "sampler3D")
 
 
@@ -24,7 +24,7 @@ class StructType:
 
 @dataclass(frozen=True)
 class Type:
-    """kind: 'float' | 'int' | 'bool' | 'void' | 'sampler2D' | 'samplerCube' | 'sampler3D' | 'struct'.
+    """kind: 'float' | 'int' | 'uint' | 'bool' | 'void' | 'sampler2D' | 'samplerCube' | 'sampler3D' | 'struct'.
 
     ``rows`` is the vector size (1 for scalars); ``cols`` > 1 makes a matrix of ``cols`` column
     vectors of ``rows`` floats.  ``array`` is the array length, or None.
@@ -51,7 +51,7 @@ class Type:
 
     @property
     def is_numeric(self) -> bool:
-        return self.kind in ("float", "int") and self.array is None
+        return self.kind in ("float", "int", "uint") and self.array is None
 
     @property
     def is_sampler(self) -> bool:
@@ -93,21 +93,23 @@ def _spell(t: Type) -> str:
         return f"mat{t.cols}" if t.cols == t.rows else f"mat{t.cols}x{t.rows}"
     if t.rows == 1:
         return t.kind
-    prefix = {"float": "", "int": "i", "bool": "b"}[t.kind]
+    prefix = {"float": "", "int": "i", "uint": "u", "bool": "b"}[t.kind]
     return f"{prefix}vec{t.rows}"
 
 
 VOID = Type("void")
 FLOAT = Type("float")
 INT = Type("int")
+UINT = Type("uint")  # type-checked only: the lowering refuses it (D3D9 has no unsigned integers)
 BOOL = Type("bool")
 
 
 def _builtin_type_names() -> dict[str, Type]:
-    names: dict[str, Type] = {"void": VOID, "float": FLOAT, "int": INT, "bool": BOOL}
+    names: dict[str, Type] = {"void": VOID, "float": FLOAT, "int": INT, "uint": UINT, "bool": BOOL}
     for n in (2, 3, 4):
         names[f"vec{n}"] = Type("float", n)
         names[f"ivec{n}"] = Type("int", n)
+        names[f"uvec{n}"] = Type("uint", n)
         names[f"bvec{n}"] = Type("bool", n)
         names[f"mat{n}"] = Type("float", n, n)
         for r in (2, 3, 4):

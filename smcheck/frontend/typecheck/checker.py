@@ -63,6 +63,8 @@ def _precision_key(t: Type) -> str | None:
     """Which default-precision slot a type draws on: 'float', 'int', a sampler name, or None."""
     if t.kind in ("float", "int") or t.is_sampler:
         return t.kind
+    if t.kind == "uint":
+        return "int"
     return None
 
 

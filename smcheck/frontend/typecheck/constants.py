@@ -94,7 +94,7 @@ def holds_floats(ty: Type) -> bool:
 def _pack(values: list, ty: Type) -> Any:
     if ty.is_array or ty.kind == "struct":
         return tuple(values)
-    cast = {"float": float, "int": int, "bool": bool}[ty.kind]
+    cast = {"float": float, "int": int, "uint": int, "bool": bool}[ty.kind]
     values = [cast(v) for v in values]
     return values[0] if ty.is_scalar else tuple(values)
 

@@ -31,7 +31,7 @@ from smcheck.frontend.typecheck.constants import (
 )
 from smcheck.frontend.types import INT, StructType, Type, type_named
 
-_UNSUPPORTED_TYPES = {"uint", "uvec2", "uvec3", "uvec4", "sampler1D", "sampler1DShadow", "sampler2DShadow"}
+_UNSUPPORTED_TYPES = {"sampler1D", "sampler1DShadow", "sampler2DShadow"}
 # The symbol kind an unsupported interface block's names get, by the block's storage qualifier.
 _BLOCK_SYMBOL_KIND = {"uniform": "uniform", "in": "input", "varying": "input", "out": "output"}
 _KNOWN_LAYOUTS = {"location", "index", "origin_upper_left", "pixel_center_integer"}
@@ -65,6 +65,8 @@ class DeclarationChecker(CheckerBase):
         if builtin is not None:
             if builtin.is_matrix and builtin.rows != builtin.cols:
                 self._require_desktop(120, span, f"non-square matrix type '{name}'")
+            if builtin.kind == "uint":
+                self._require_desktop(130, span, f"type '{name}'")
             if builtin.kind == "sampler3D" and self.es and "GL_OES_texture_3D" not in self.extensions:
                 self.error(span, "'sampler3D' requires #extension GL_OES_texture_3D : enable", "E-version")
             return builtin

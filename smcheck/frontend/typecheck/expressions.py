@@ -32,9 +32,10 @@ from smcheck.frontend.typecheck.checker import (
     is_error,
 )
 from smcheck.frontend.typecheck.constants import fold, is_constant
-from smcheck.frontend.types import BOOL, FLOAT, INT, VOID, Type
+from smcheck.frontend.types import BOOL, FLOAT, INT, UINT, VOID, Type
 
 _SWIZZLE_SETS = ("xyzw", "rgba", "stpq")
+_INTEGER_KINDS = ("int", "uint")
 _VARIABLE_HINTS = {"gl_FragColor": "declare 'out vec4 fragColor;'", "gl_FragData": "declare 'out vec4' outputs",
                    "gl_FragDepth": "use gl_FragDepthEXT with GL_EXT_frag_depth"}
 
@@ -56,7 +57,7 @@ class ExpressionChecker(CheckerBase):
         return typed
 
     def _expr_IntLit(self, e: A.IntLit) -> A.Expr:
-        return replace(e, ty=INT)
+        return replace(e, ty=UINT if e.unsigned else INT)
 
     def _expr_FloatLit(self, e: A.FloatLit) -> A.Expr:
         return replace(e, ty=FLOAT)
@@ -93,7 +94,7 @@ class ExpressionChecker(CheckerBase):
         if e.op in ("++", "--"):
             return replace(e, operand=operand, ty=self._increment(e.op, operand))
         ok = {"-": t.is_numeric, "+": t.is_numeric, "!": t == BOOL,
-              "~": t.kind == "int" and (t.is_scalar or t.is_vector)}.get(e.op, False)
+              "~": t.kind in _INTEGER_KINDS and (t.is_scalar or t.is_vector)}.get(e.op, False)
         if e.op == "~" and ok and not self._require_desktop(130, e.span, "operator '~'"):
             return replace(e, operand=operand, ty=ERROR)
         if not ok:
@@ -150,10 +151,13 @@ class ExpressionChecker(CheckerBase):
         if op in _EQUALITY_OPS:
             comparable = lt == rt and not _contains_sampler(lt) and (not lt.is_array or not self.es)
             return BOOL if comparable else None
+        if op in ("<<", ">>"):  # int and uint mix freely; the result has the left operand's type
+            integers = lt.kind in _INTEGER_KINDS and rt.kind in _INTEGER_KINDS
+            return lt if integers and (rt.is_scalar or rt.rows == lt.rows) and not lt.is_array else None
         if lt.kind != rt.kind or not lt.is_numeric or not rt.is_numeric:
             return None
         if op in _INTEGER_OPS:
-            return _componentwise(lt, rt) if lt.kind == "int" else None
+            return _componentwise(lt, rt) if lt.kind in _INTEGER_KINDS else None
         if op == "*" and not lt.is_scalar and not rt.is_scalar and (lt.is_matrix or rt.is_matrix):
             return _linear_algebra(lt, rt)
         return _componentwise(lt, rt)

@@ -47,6 +47,9 @@ class ExpressionLowering(Builder):
     def rvalue(self, e: A.Expr) -> RValue:
         saved_span = self.span
         self.span = e.span
+        if e.ty is not None and e.ty.kind == "uint":
+            raise self.fail("unsigned integers ('uint') are not supported by smcheck: D3D9 has no unsigned "
+                            "integer registers (fxc refuses most uses, X3548)", e)
         try:
             return self._rvalue(e)
         finally:
