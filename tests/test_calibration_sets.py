@@ -42,14 +42,21 @@ STRIDE = {"realworld": 3, "generated": 20}
 #: realworld 100 % / 1 / 40 % (ps_2_0) and 100 % / 2 / 50 % (ps_3_0); generated 81 % / 2 / 78 % and
 #: 86 % / 9 / 99 %, with internal errors on about 1 generated program in 10 -- the gap to TARGET.
 #: The floors sit well below those sampled figures until a full run (SMCHECK_CALIBRATION_FULL=1)
-#: on a quiet machine fixes them; they catch a gross regression, not a small one.
+#: on a quiet machine fixes them; they catch a gross regression, not a small one.  Full realworld
+#: run of 2026-12-16 (benchmarks/accuracy_report.py, front-end gaps closed): 96 % / 1 / 33 % (ps_2_0)
+#: and 97 % / 3 / 50 % (ps_3_0) over 259 shaders with a verdict; realworld floors raised to match.
 RATCHET = {
-    ("realworld", "ps_2_0"): (0.70, 5.0, 1.50, 0.10),
-    ("realworld", "ps_3_0"): (0.70, 8.0, 1.50, 0.10),
+    ("realworld", "ps_2_0"): (0.90, 3.0, 0.80, 0.10),
+    ("realworld", "ps_3_0"): (0.90, 5.0, 1.00, 0.10),
     ("generated", "ps_2_0"): (0.60, 8.0, 2.00, 0.30),
     ("generated", "ps_3_0"): (0.60, 25.0, 3.00, 0.30),
 }
 TARGET = (1.0, 1.0, 0.10)
+#: set -> the largest share of its shaders the front end may reject (no verdict, no count).
+#: realworld: 66 of 279 (24 %) before uniform blocks, uint, '__' macro names, varying and sampler
+#: arrays, modf/isnan/isinf and desktop global initialisers; 6 of 279 after (2026-12-16), the
+#: floor leaving room for the sample CI measures (5 of 93 sampled on a busy machine, 3 of them 20 s time-outs).
+MAX_REJECTED = {"realworld": 0.08}
 
 
 @dataclass
@@ -189,6 +196,7 @@ def test_accuracy_on_shaders_others_wrote(calibration, profile):
     print("\n" + report(set_name, profile, rows, figures), file=sys.stderr)
     min_agree, max_median, max_p95, max_crashes = RATCHET[(set_name, profile)]
     assert figures.crashes <= max_crashes * len(rows), report(set_name, profile, rows, figures)
+    assert figures.rejected <= MAX_REJECTED.get(set_name, 1.0) * len(rows), report(set_name, profile, rows, figures)
     assert figures.verdicts > 0 and figures.compared > 0
     assert figures.agree >= min_agree, report(set_name, profile, rows, figures)
     assert figures.median <= max_median, report(set_name, profile, rows, figures)
