@@ -366,10 +366,12 @@ def load_scene_or_fail(path: str):
 
     if not path:
         raise UsageError("expected a scene file name, got an empty string")
+    from smcheck.shipped import resolve_name
+
     # A path that names nothing usable is a usage error (exit 2), as for shader paths.
-    if Path(path).is_dir():
+    if resolve_name(path).is_dir():
         raise UsageError(f"{path}: is a folder, expected a scene file (.toml)")
-    if not Path(path).is_file():
+    if not resolve_name(path).is_file():
         raise UsageError(f"{path}: no such scene file")
     return load_scene(path)
 

@@ -52,3 +52,9 @@ def test_a_scene_may_name_its_shader_with_the_prefix(tmp_path, monkeypatch, caps
     monkeypatch.chdir(tmp_path)
     assert main(["budget", "--scene", "s.toml"]) in (0, 1)
     assert "smcheck:ps20/normal_map.frag" in capsys.readouterr().out
+
+
+def test_scene_commands_accept_prefixed_scene_names(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(["budget", "--scene", "smcheck:scenes/normal_map.toml"]) in (0, 1)
+    assert "smcheck:ps20/normal_map.frag" in capsys.readouterr().out

@@ -548,7 +548,9 @@ def cmd_budget_scene(
     paths = [scene_path] if isinstance(scene_path, (str, Path)) else list(scene_path)
     if fmt not in findings.FORMATS:
         return f"smcheck: error: unknown format {fmt!r} ({', '.join(findings.FORMATS)})\n", 2
-    missing = [p for p in paths if not Path(p).exists()]
+    from smcheck.shipped import resolve_name
+
+    missing = [p for p in paths if not resolve_name(str(p)).exists()]
     if missing or not paths:
         return f"smcheck: error: {missing[0] if missing else '--scene'}: no such scene file\n", 2
     try:

@@ -541,10 +541,11 @@ def parse_scene(text: str, filename: str, base_dir: Path | None = None, sink: Di
 
 
 def load_scene(path: str | Path, sink: DiagnosticSink | None = None) -> Scene:
-    """Read and validate a scene file (see :func:`parse_scene`)."""
+    """Read and validate a scene file (see :func:`parse_scene`); ``smcheck:scenes/a.toml`` names
+    a shipped one."""
     from smcheck.frontend.load import read_text_file
 
-    path = Path(path)
+    path = resolve_name(str(path))
     text = read_text_file(path, "scene")
     return parse_scene(text, str(path), path.parent, sink)
 

@@ -520,6 +520,11 @@ def _isnan(L: Builder, e: A.Call, a: list) -> Src:
     return const_src([0.0] * a[0].width)
 
 
+def _per_component(L: Builder, x: Src, make: Callable[[Src], Src]) -> Src:
+    """Apply a scalar-input expansion (rcp) to each component and gather the results."""
+    return L.gather([make(_comp(x, i)) for i in range(x.width)])
+
+
 def _isinf(L: Builder, e: A.Call, a: list) -> Src:
     """fxc's test per component: 1/x² is 0 only for an infinite x, ``cmp -(rcp x)², 1, 0``."""
     def one(x: Src) -> Src:
