@@ -65,6 +65,7 @@ _OTHER_RULES = {
     "E-pp-version": "malformed or misplaced #version",
     "W-pp": "preprocessor warning",
     "W-pp-undefined": "an undefined macro evaluates as 0 in #if",
+    "W-pp-reserved": "a macro name with '__', reserved by GLSL (compilers accept it)",
     # parser
     "E-char": "a character GLSL does not allow",
     "E-syntax": "GLSL syntax error",

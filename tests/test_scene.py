@@ -149,9 +149,10 @@ def test_unknown_generator_and_bad_enums(tmp_path):
 
 
 def test_bad_uniform_and_define_values(tmp_path):
-    messages = errors_of(write(tmp_path, 'shader = "s.frag"\n[uniforms]\nb = {x = 1}\n[defines]\nC = [1]\n'))
+    # (a table is a struct's members now: issue 14)
+    messages = errors_of(write(tmp_path, 'shader = "s.frag"\n[uniforms]\nb = [1, "x"]\n[defines]\nC = [1]\n'))
     assert messages == [
-        "scene.toml:3:1: error: uniforms.b: expected a number, a boolean, an array of up to 16 of them or a scene quantity name, got a table",
+        "scene.toml:3:1: error: uniforms.b: expected an array of 1 to 1024 numbers or booleans, got [1, 'x']",
         "scene.toml:5:1: error: defines.C: expected a number, a boolean or a string, got an array of 1",
     ]
 
