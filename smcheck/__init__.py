@@ -20,7 +20,7 @@ __version__ = "0.1.0"
 #: names of :mod:`smcheck.api` re-exported here (the rest collide with stage modules)
 _API_NAMES = ("check", "run", "render", "ImageMetrics", "FallbackResult")
 
-__all__ = ["api", *_API_NAMES, "__version__"]
+__all__ = ["api", "check", "run", "render", "ImageMetrics", "FallbackResult", "__version__"]
 
 
 def __getattr__(name: str):

@@ -214,12 +214,13 @@ def fallback(shader: PathLike | Source, profile: str = "ps_2_0", *, defines: Map
 
     name = _profile(profile, FALLBACK_PROFILES) or "ps_2_0"
     source = shader if isinstance(shader, Source) else _existing_file(shader, "shader")
+    loaded: Scene | None = None
     if scene is not None:
         loaded = _scene(scene)
     else:  # as smcheck fallback: the shipped scene that draws the shader, if any
         from smcheck.fallback import shipped_scene_of
 
-        loaded = None if isinstance(source, Source) else shipped_scene_of(source)
+        loaded = None if isinstance(source, Source) else shipped_scene_of(source)  # type: ignore[assignment]
     derived = derive_fallback(source, name, _defines(defines), scene=loaded)
     return FallbackResult(derived.text, name, derived.fits, derived.compiled.counts, derived.compiled.profile.limits,
                           {k.name: k.value for k in derived.knobs}, derived)
