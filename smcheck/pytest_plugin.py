@@ -53,9 +53,10 @@ def assert_equivalent(a: Any, b: Any, min_psnr: float | None = None, min_within:
     names it.  Returns the :class:`~smcheck.api.ImageMetrics`."""
     __tracebackhide__ = True
     from smcheck.api import compare
+    from smcheck.diagnostics import SmcheckError
 
     if min_within is not None and not 0.0 <= min_within <= 1.0:
-        raise ValueError(f"min_within={min_within!r}: expected a share from 0 to 1 (0.99 = 99 %)")
+        raise SmcheckError.at(None, f"min_within={min_within!r}: expected a share from 0 to 1 (0.99 = 99 %)", "E-usage")
     if min_psnr is None and min_within is None:
         min_psnr = DEFAULT_MIN_PSNR
     metrics = compare(a, b)

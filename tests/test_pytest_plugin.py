@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from smcheck.diagnostics import SmcheckError
 from smcheck.pipeline import Source
 from smcheck.pytest_plugin import assert_equivalent, assert_fits
 
@@ -63,7 +64,7 @@ def test_assert_equivalent_failure_prints_the_numbers_and_writes_a_diff(tmp_path
 
 def test_assert_equivalent_rejects_a_percentage_for_a_share():
     image = np.zeros((2, 2, 4), np.float32)
-    with pytest.raises(ValueError, match="expected a share from 0 to 1"):
+    with pytest.raises(SmcheckError, match="expected a share from 0 to 1"):
         assert_equivalent(image, image, min_within=99.0)
 
 
