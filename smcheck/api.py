@@ -209,10 +209,11 @@ def fallback(shader: PathLike | Source, profile: str = "ps_2_0", *, defines: Map
              scene: PathLike | Scene | None = None) -> FallbackResult:
     """The ps_2_x fallback of a ps_3_0 loop shader, as ``smcheck fallback`` derives it (with
     several loops, ``scene`` ranks the splits by image error)."""
-    from smcheck.fallback import FALLBACK_PROFILES, derive_fallback
+    from smcheck.d3d9.profiles import fallback_profiles
+    from smcheck.fallback import derive_fallback
     from smcheck.pipeline import Source
 
-    name = _profile(profile, FALLBACK_PROFILES) or "ps_2_0"
+    name = _profile(profile, fallback_profiles()) or "ps_2_0"
     source = shader if isinstance(shader, Source) else _existing_file(shader, "shader")
     loaded: Scene | None = None
     if scene is not None:

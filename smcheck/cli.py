@@ -712,7 +712,7 @@ exit codes:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from smcheck.d3d9.profiles import PRECISIONS, names
+    from smcheck.d3d9.profiles import PRECISIONS, fallback_profiles, names
 
     profile_choices = names()
     parser = _Parser(prog="smcheck", description=DESCRIPTION, epilog=EPILOG,
@@ -815,7 +815,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("fallback", help="derive a ps_3_0 shader's ps_2_x fallback: constant trip counts that fit, as GLSL 1.20 and assembly")
     p.add_argument("shader", metavar="SHADER", help="a ps_3_0 shader with loops")
-    p.add_argument("--profile", choices=("ps_2_0", "ps_2_a", "ps_2_b"), default="ps_2_0", help="target profile (default: ps_2_0)")
+    p.add_argument("--profile", choices=fallback_profiles(), default="ps_2_0", help="target profile (default: ps_2_0)")
     p.add_argument("-o", "--output", metavar="OUT.frag", help="write the fallback's GLSL (default: print it)")
     p.add_argument("--asm", metavar="OUT.asm", help="write its D3D9 assembly")
     p.add_argument("--scene", metavar="SCENE", help="with several loops, rank the splits by image error on this scene "
@@ -828,7 +828,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--max-pixels", type=int, metavar="N", help="allow scenes with more pixels than the default limit (2048x4096; about 150 bytes each in the interpreter)")
     p.add_argument("scene", metavar="LOOP_SCENE", help="a scene whose shader is the ps_3_0 loop")
     p.add_argument("--fallback", metavar="FRAG", help="the fallback to judge (default: the one smcheck fallback derives)")
-    p.add_argument("--profile", choices=("ps_2_0", "ps_2_a", "ps_2_b"), default="ps_2_0", help="the fallback's profile (default: ps_2_0)")
+    p.add_argument("--profile", choices=fallback_profiles(), default="ps_2_0", help="the fallback's profile (default: ps_2_0)")
     add_gate_arguments(p)
     p.add_argument("--max-hit-texels", type=float, metavar="T", help="exit 1 when a hit uv differs by more than T texels")
     p.add_argument("--diff", metavar="PNG", help="write |emulated - native| x16 as PNG (magenta: coverage differs)")

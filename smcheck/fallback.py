@@ -55,11 +55,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterator, Mapping, Sequence
 
+from smcheck.d3d9.profiles import fallback_profiles
 from smcheck.diagnostics import Diagnostic, SmcheckError, Span
 from smcheck.frontend import glsl_ast as A
 from smcheck.pipeline import Compiled, CompileError, Source, compile_shader
 
-FALLBACK_PROFILES = ("ps_2_0", "ps_2_a", "ps_2_b")
 MAX_TRIPS = 255  # a knob with no literal upper bound: D3D9's loop counter limit
 SCENE_RESOLUTION = 96  # pixels per side of the error runs (a small image ranks the splits alike)
 WHOLE_NUMBER_CALLS = ("floor", "ceil", "trunc", "round", "int")
@@ -638,7 +638,7 @@ def _product(ranges: list[range]) -> Iterator[tuple[int, ...]]:
 def derive_fallback(shader: str | Path | Source, profile: str = "ps_2_0", defines: Mapping[str, str] | None = None,
                     scene=None, values: Sequence[int] | None = None,
                     confirm: Callable[[str], bool] | None = None) -> Fallback:
-    """The fallback of ``shader`` for ``profile`` (one of :data:`FALLBACK_PROFILES`).
+    """The fallback of ``shader`` for ``profile`` (one of ``profiles.fallback_profiles()``).
 
     ``scene`` (a ``scene.schema.Scene`` of the original) ranks several knobs' splits by image
     error; ``values`` skips the search and uses these knob values; ``confirm`` (a second
@@ -647,8 +647,9 @@ def derive_fallback(shader: str | Path | Source, profile: str = "ps_2_0", define
     """
     from smcheck.d3d9.profiles import get_profile
 
-    if profile not in FALLBACK_PROFILES:
-        raise SmcheckError([Diagnostic("error", None, f"--profile {profile}: a fallback is for {', '.join(FALLBACK_PROFILES)}",
+    targets = fallback_profiles()
+    if profile not in targets:
+        raise SmcheckError([Diagnostic("error", None, f"--profile {profile}: a fallback is for {', '.join(targets)}",
                                        code="E-usage")])
     original = compile_shader(shader, "ps_3_0", defines=defines)
     source = SourceText(original.sources[original.filename], original.filename)

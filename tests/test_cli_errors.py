@@ -9,6 +9,7 @@ Tests marked xfail(strict) are bugs in modules owned by others; the reason names
 from __future__ import annotations
 
 import pickle
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -456,9 +457,10 @@ def test_huge_local_array_is_refused_quickly(tmp_path):
 
 
 def test_a_long_flat_expression_is_counted_not_an_internal_error(tmp_path, capsys):
-    """Lowering follows a 3000-term sum (the front end only limits real nesting)."""
+    """Lowering follows a 3000-term sum (the front end only limits real nesting).  The terms
+    differ, so no identity shortens the sum (3000 x uv.x is one mul)."""
     shader = tmp_path / "sum.frag"
-    shader.write_text("varying vec2 uv; void main() { float x = " + " + ".join(["uv.x"] * 3000)
-                      + "; gl_FragColor = vec4(x); }\n")
+    shader.write_text("varying vec2 uv; void main() { float x = "
+                      + " + ".join(f"fract(uv.x * {k + 1}.5)" for k in range(3000)) + "; gl_FragColor = vec4(x); }\n")
     code, out, err = smcheck(capsys, "budget", "--profile", "ps_3_0", shader)
-    assert code == 1 and "too many instruction slots in total: 2999 > 512" in err and "internal" not in err
+    assert code == 1 and re.search(r"too many instruction slots in total: \d{4,} > 512", err) and "internal" not in err

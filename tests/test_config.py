@@ -19,6 +19,13 @@ void main() {
     v = sin(v * 1.5 + 0.25);
     v = sin(v * 2.5 + 0.25);
     v = sin(v * 3.5 + 0.25);
+    v = sin(v * 4.5 + 0.25);
+    v = sin(v * 5.5 + 0.25);
+    v = sin(v * 6.5 + 0.25);
+    v = sin(v * 7.5 + 0.25);
+    v = sin(v * 8.5 + 0.25);
+    v = sin(v * 9.5 + 0.25);
+    v = sin(v * 10.5 + 0.25);
 #endif
     gl_FragColor = v;
 }

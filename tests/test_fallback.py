@@ -105,9 +105,9 @@ def test_cli_derives_the_steep_parallax_fallback(tmp_path, capsys, monkeypatch):
     code, out, _ = smcheck(capsys, "fallback", "shaders/ps30/steep_parallax.frag", "-o", frag, "--asm", asm,
                            "--format", "json")
     report = json.loads(out)
-    assert code == 0 and report["fits"] and [k["trips"] for k in report["knobs"]] == [9]
-    assert "float numSteps = 9.0;" in frag.read_text() and asm.read_text().startswith("ps_2_0")
-    one_more = derive_fallback("shaders/ps30/steep_parallax.frag", "ps_2_0", values=[10])
+    assert code == 0 and report["fits"] and [k["trips"] for k in report["knobs"]] == [8]
+    assert "float numSteps = 8.0;" in frag.read_text() and asm.read_text().startswith("ps_2_0")
+    one_more = derive_fallback("shaders/ps30/steep_parallax.frag", "ps_2_0", values=[9])
     assert not one_more.fits, "the search must return the largest trip count that fits"
 
 
@@ -185,7 +185,9 @@ def test_output_names_are_checked_before_any_work(tmp_path, capsys):
 @pytest.mark.parametrize("name", ["steep_parallax", "fur"])
 def test_marching_ahead_draws_the_loop_bit_for_bit(name, tmp_path, monkeypatch):
     """At equal steps, fp32 and MIP level 0 (no LOD rule), the rewritten march is the loop: the
-    fallback in ps_2_0 mode (unrolled, if-converted) against the original -DSTEPS=11 (ps_3_0)."""
+    fallback in ps_2_0 mode (unrolled, if-converted) against the original -DSTEPS=11 (ps_3_0).
+    Not bit for bit: unrolled, the k-th offset is one mad of k x step (as fxc writes it) where the
+    loop adds step k times, a rounding apart (measured 7.9e-5 at most, a fiftieth of 1/255)."""
     from smcheck.compare import compare_images
     from smcheck.scene.run import run_scene, with_resolution
     from smcheck.scene.schema import load_scene
@@ -198,7 +200,7 @@ def test_marching_ahead_draws_the_loop_bit_for_bit(name, tmp_path, monkeypatch):
     emulated = run_scene(scene, profile="ps_2_0", precision="fp32", shader_override=fallback).color
     loop = run_scene(scene, profile="ps_3_0", defines={"STEPS": "11"}).color
     result = compare_images(emulated, loop)
-    assert result.pixels > 1000 and result.max_abs == 0.0 and result.coverage_mismatch == 0
+    assert result.pixels > 1000 and result.max_abs < 2e-4 and result.coverage_mismatch == 0
 
 
 def test_nothing_fits_gives_the_budget_of_the_one_trip_version(tmp_path, capsys):

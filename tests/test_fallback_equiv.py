@@ -51,7 +51,7 @@ def test_the_derived_fallback_against_the_real_loop_fails_a_strict_gate(tmp_path
     scene = small_scene(tmp_path, "steep_parallax", 64)
     diff = tmp_path / "diff.png"
     code, out, err = smcheck(capsys, "equiv", scene, "--min-psnr", "40", "--diff", diff)
-    assert code == 1 and "derived by smcheck fallback (loop at line 68 9)" in out
+    assert code == 1 and "derived by smcheck fallback (loop at line 68 8)" in out
     assert "FAIL: PSNR at MIP level 0" in out and "< --min-psnr 40" in out and diff.stat().st_size > 0
     assert "march (hit output): uv max" in out and "by cause: LOD rule" in out
 

@@ -150,6 +150,13 @@ def names() -> tuple[str, ...]:
     return _names_in(_shipped_limit_data(), PROFILES_FILE)
 
 
+def fallback_profiles() -> tuple[str, ...]:
+    """The profiles without loops, which a loop shader needs a fallback for (``smcheck fallback``,
+    ``equiv``); as cheap as :func:`names`."""
+    data = _shipped_limit_data()
+    return tuple(name for name in _names_in(data, PROFILES_FILE) if not data[name].get("loops", True))
+
+
 def default_profile() -> str:
     """The profile of a shader that no option, comment, scene or folder assigns one."""
     return _default_in(_shipped_limit_data(), PROFILES_FILE)

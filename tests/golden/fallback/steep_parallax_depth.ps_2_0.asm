@@ -7,9 +7,9 @@ ps_2_0
 // farPlane c5
 // normalBumpMap s0
 // colorMap s1
-def c6, 0, 1, 0.75, 4
-def c7, -1, 2, -0.75, -0.5
-def c8, -0.25, 0.5, 0.25, 0
+def c6, 0, 1, 0.6666717529296875, 3
+def c7, -1, 2, -2, -3
+def c8, -0.6666717529296875, -0.3333396911621094, 0.3333396911621094, 7.62939453125e-06
 dcl t0.xy
 dcl t1.xyz
 dcl t2.xyz
@@ -20,49 +20,38 @@ nrm r0.xyz, t1
 mul r1.xy, r0, c0.x
 mul r0.w, r0.z, c6.w
 rcp r0.w, r0.w
-mad r1.z, -r1.x, r0.w, t0.x
-mad r1.w, -r1.y, r0.w, t0.y
-mad r2.x, -r1.x, r0.w, r1.z
-mad r2.y, -r1.y, r0.w, r1.w
-mad r2.z, -r1.x, r0.w, r2.x
-mad r2.w, -r1.y, r0.w, r2.y
-mad r1.x, -r1.x, r0.w, r2.z
-mad r1.y, -r1.y, r0.w, r2.w
+mul r1.xy, r1, r0.w
+add r1.z, t0.x, -r1.x
+add r1.w, t0.y, -r1.y
+mad r2.xy, r1, c7.z, t0
+mad r1.xy, r1, c7.w, t0
 texld r3, t0, s0
 mov r5.x, r1.z
 mov r5.y, r1.w
 texld r4, r5, s0
 texld r5, r2, s0
-mov r7.x, r2.z
-mov r7.y, r2.w
-texld r6, r7, s0
-texld r7, r1, s0
+texld r6, r1, s0
 add r0.w, r3.w, c7.x
 cmp r1.z, r0.w, t0.x, r1.z
 cmp r1.w, r0.w, t0.y, r1.w
-add r8.x, r4.w, c7.z
-cmp r8.x, r8.x, c6.x, c6.y
-cmp r8.x, r0.w, c6.x, r8.x
-cmp r1.z, -r8.x, r1.z, r2.x
-cmp r1.w, -r8.x, r1.w, r2.y
-add r2.x, r5.w, c7.w
-cmp r2.x, r2.x, c6.x, r8.x
-cmp r1.zw, -r2.x, r1, r2
-add r2.y, r6.w, c8.x
-cmp r2.y, r2.y, c6.x, r2.x
-cmp r2.z, -r2.y, r1.z, r1.x
-cmp r2.w, -r2.y, r1.w, r1.y
-mov r9.x, r2.z
-mov r9.y, r2.w
-texld r1, r9, s1
-cmp r2.z, r0.w, c6.y, c6.z
+add r2.z, r4.w, c8.x
+cmp r2.z, r2.z, c6.x, c6.y
+cmp r2.z, r0.w, c6.x, r2.z
+cmp r1.z, -r2.z, r1.z, r2.x
+cmp r1.w, -r2.z, r1.w, r2.y
+add r2.x, r5.w, c8.y
+cmp r2.x, r2.x, c6.x, r2.z
+cmp r2.y, -r2.x, r1.z, r1.x
+cmp r2.w, -r2.x, r1.w, r1.y
+mov r7.x, r2.y
+mov r7.y, r2.w
+texld r1, r7, s1
+cmp r2.y, r0.w, c6.y, c6.z
 cmp r3, r0.w, r3, r4
-cmp r0.w, -r8.x, r2.z, c8.y
-cmp r3, -r8.x, r3, r5
-cmp r0.w, -r2.x, r0.w, c8.z
-cmp r3, -r2.x, r3, r6
-cmp r0.w, -r2.y, r0.w, c6.x
-cmp r2.xyz, -r2.y, r3, r7
+cmp r0.w, -r2.z, r2.y, c8.z
+cmp r3, -r2.z, r3, r5
+cmp r0.w, -r2.x, r0.w, c8.w
+cmp r2.xyz, -r2.x, r3, r6
 add r0.w, c6.y, -r0.w
 mul r0.w, r0.w, c0.x
 mul r0.w, r0.w, c3.x
@@ -94,6 +83,6 @@ mad r0.xyz, c1, r0.x, r2.x
 mul r0.xyz, r1, r0
 mov r0.w, r1.w
 mov oC0, r0
-// smcheck: 70 slots (6 texture, 64 arithmetic)
-// emit_asm: 14 legalisation slots not in that count (7 swizzle split, 6 texld coordinate, 1 vec of a computed value)
+// smcheck: 64 slots (5 texture, 59 arithmetic)
+// emit_asm: 9 legalisation slots not in that count (4 swizzle split, 4 texld coordinate, 1 vec of a computed value)
 

@@ -5,8 +5,9 @@ ps_2_0
 // normalBumpMap s0
 // colorMap s1
 def c3, 0, 1, -1, 2
-def c4, 5, -0.8000030517578125, -0.600006103515625, -0.4000053405761719
-def c5, -0.20000457763671875, 0.10000038146972656, -0.9000015258789062, 1.100006103515625
+def c4, 5, -2, -3, -4
+def c5, -0.8000030517578125, -0.600006103515625, -0.4000053405761719, -0.20000457763671875
+def c6, -5, 0.10000038146972656, -0.9000015258789062, 1.100006103515625
 dcl t0.xy
 dcl t1.xyz
 dcl t2.xyz
@@ -16,71 +17,69 @@ nrm r0.xyz, t1
 mul r1.xy, r0, c0.x
 mul r1.z, r0.z, c4.x
 rcp r1.z, r1.z
-mad r0.xy, -r1, r1.z, t0
-mad r0.z, -r1.x, r1.z, r0.x
-mad r0.w, -r1.y, r1.z, r0.y
-mad r2.x, -r1.x, r1.z, r0.z
-mad r2.y, -r1.y, r1.z, r0.w
-mad r2.z, -r1.x, r1.z, r2.x
-mad r2.w, -r1.y, r1.z, r2.y
+mul r0.xy, r1, r1.z
+add r0.z, t0.x, -r0.x
+add r0.w, t0.y, -r0.y
+mad r1.xy, r0, c4.y, t0
+mad r1.z, r0.x, c4.z, t0.x
+mad r1.w, r0.y, c4.z, t0.y
+mad r2.xy, r0, c4.w, t0
 texld r3, t0, s0
-texld r4, r0, s0
-mov r6.x, r0.z
-mov r6.y, r0.w
-texld r5, r6, s0
-texld r6, r2, s0
-mov r8.x, r2.z
-mov r8.y, r2.w
-texld r7, r8, s0
+mov r5.x, r0.z
+mov r5.y, r0.w
+texld r4, r5, s0
+texld r5, r1, s0
+mov r7.x, r1.z
+mov r7.y, r1.w
+texld r6, r7, s0
+texld r7, r2, s0
 nrm r8.xyz, t2
-add r1.w, r3.w, c3.z
-cmp r3, r1.w, r3, r4
-cmp r0.xy, r1.w, t0, r0
-add r8.w, r4.w, c4.y
-cmp r8.w, r8.w, c3.x, c3.y
-cmp r1.w, r1.w, c3.x, r8.w
-cmp r3, -r1.w, r3, r5
-cmp r0.x, -r1.w, r0.x, r0.z
-cmp r0.y, -r1.w, r0.y, r0.w
-add r8.w, r5.w, c4.z
-cmp r1.w, r8.w, c3.x, r1.w
-cmp r3, -r1.w, r3, r6
-cmp r2.xy, -r1.w, r0, r2
-add r8.w, r6.w, c4.w
-cmp r1.w, r8.w, c3.x, r1.w
-cmp r0, -r1.w, r3, r7
-cmp r2.x, -r1.w, r2.x, r2.z
-cmp r2.y, -r1.w, r2.y, r2.w
-add r8.w, r7.w, c5.x
-cmp r1.w, r8.w, c3.x, r1.w
-mad r2.z, -r1.x, r1.z, r2.z
-mad r2.w, -r1.y, r1.z, r2.w
-mov r1.x, r2.z
-mov r1.y, r2.w
-texld r3, r1, s0
-cmp r0, -r1.w, r0, r3
-cmp r1.x, -r1.w, r2.x, r2.z
-cmp r1.y, -r1.w, r2.y, r2.w
-mad r2.xyz, r0, c3.w, c3.z
+add r8.w, r3.w, c3.z
+cmp r3, r8.w, r3, r4
+cmp r0.z, r8.w, t0.x, r0.z
+cmp r0.w, r8.w, t0.y, r0.w
+add r2.z, r4.w, c5.x
+cmp r2.z, r2.z, c3.x, c3.y
+cmp r8.w, r8.w, c3.x, r2.z
+cmp r3, -r8.w, r3, r5
+cmp r0.z, -r8.w, r0.z, r1.x
+cmp r0.w, -r8.w, r0.w, r1.y
+add r1.x, r5.w, c5.y
+cmp r8.w, r1.x, c3.x, r8.w
+cmp r3, -r8.w, r3, r6
+cmp r0.zw, -r8.w, r0, r1
+add r2.z, r6.w, c5.z
+cmp r8.w, r2.z, c3.x, r8.w
+cmp r1, -r8.w, r3, r7
+cmp r0.z, -r8.w, r0.z, r2.x
+cmp r0.w, -r8.w, r0.w, r2.y
+add r2.x, r7.w, c5.w
+cmp r8.w, r2.x, c3.x, r8.w
+mad r0.xy, r0, c6.x, t0
+texld r2, r0, s0
+cmp r1, -r8.w, r1, r2
+cmp r0.x, -r8.w, r0.z, r0.x
+cmp r0.y, -r8.w, r0.w, r0.y
+mad r2.xyz, r1, c3.w, c3.z
 nrm r3.xyz, r2
-texld r2, r1, s1
+texld r2, r0, s1
 dp3 r8.w, r3, r8
 max r8.w, r8.w, c3.x
-mul r1.z, r8.x, c0.x
-mul r1.w, r8.y, c0.x
+mul r0.z, r8.x, c0.x
+mul r0.w, r8.y, c0.x
 rcp r8.x, r8.z
-add r8.y, r0.w, c5.y
-add r8.z, r0.w, -r8.y
-add r3.x, r0.w, c5.z
+add r8.y, r1.w, c6.y
+add r8.z, r1.w, -r8.y
+add r3.x, r1.w, c6.z
 cmp r3.x, r3.x, c3.x, c3.y
 cmp r8.z, r8.z, c3.x, r3.x
-add r3.x, r0.w, c5.w
-mad r3.y, r1.z, r8.x, r1.x
-mad r3.z, r1.w, r8.x, r1.y
+add r3.x, r1.w, c6.w
+mad r3.y, r0.z, r8.x, r0.x
+mad r3.z, r0.w, r8.x, r0.y
 mov r4.xy, r3.yzxw
-texld r1, r4, s0
+texld r0, r4, s0
 cmp r8.x, -r8.z, r8.y, r3.x
-cmp r8.y, -r8.z, r0.w, r1.w
+cmp r8.y, -r8.z, r1.w, r0.w
 add r8.x, r8.y, -r8.x
 cmp r8.x, r8.x, c3.x, c3.y
 cmp r8.x, -r8.w, c3.x, r8.x
@@ -91,6 +90,6 @@ mad r0.z, r8.w, r8.x, c2.x
 mul r0.xyz, r2, r0
 mov r0.w, r2.w
 mov oC0, r0
-// smcheck: 66 slots (8 texture, 58 arithmetic)
-// emit_asm: 19 legalisation slots not in that count (11 swizzle split, 7 texld coordinate, 1 vec of a computed value)
+// smcheck: 67 slots (8 texture, 59 arithmetic)
+// emit_asm: 16 legalisation slots not in that count (10 swizzle split, 5 texld coordinate, 1 vec of a computed value)
 

@@ -5,21 +5,35 @@ ps_2_x
 // normalBumpMap s0
 // colorMap s1
 def c3, 0, 1, -1, 2
-def c4, 47, -0.9787216186523438, -0.9574432373046875, -0.9361648559570312
-def c5, -0.914886474609375, -0.8936080932617188, -0.8723297119140625, -0.8510513305664062
-def c6, -0.82977294921875, -0.8084945678710938, -0.7872161865234375, -0.7659378051757812
-def c7, -0.744659423828125, -0.7233810424804688, -0.7021026611328125, -0.6808242797851562
-def c8, -0.6595458984375, -0.6382675170898438, -0.6169891357421875, -0.5957107543945312
-def c9, -0.574432373046875, -0.5531539916992188, -0.5318756103515625, -0.5105972290039062
-def c10, -0.48931884765625, -0.46804046630859375, -0.4467620849609375, -0.42548370361328125
-def c11, -0.404205322265625, -0.38292694091796875, -0.3616485595703125, -0.34037017822265625
-def c12, -0.319091796875, -0.29781341552734375, -0.2765350341796875, -0.25525665283203125
-def c13, -0.2339801788330078, -0.21270370483398438, -0.19142723083496094, -0.1701507568359375
-def c14, -0.14887428283691406, -0.12759780883789062, -0.10632133483886719, -0.08504486083984375
-def c15, -0.06376838684082031, -0.042491912841796875, -0.021215200424194336, 5
-def c16, 0.019999980926513672, -0.9800033569335938, 0.220001220703125, -0.779998779296875
-def c17, 0.4200019836425781, -0.5800018310546875, 0.6200027465820312, -0.37999725341796875
-def c18, 0.82000732421875, -0.17999267578125, 1.0200042724609375, 0
+def c4, 38, -2, -3, -4
+def c5, -5, -6, -7, -8
+def c6, -0.9736862182617188, -0.9473724365234375, -0.9210586547851562, -0.894744873046875
+def c7, -0.8684310913085938, -0.8421173095703125, -0.8158035278320312, -0.78948974609375
+def c8, -9, -0.7631759643554688, -10, -0.7368621826171875
+def c9, -11, -0.7105484008789062, -12, -0.684234619140625
+def c10, -13, -0.6579208374023438, -14, -0.6316070556640625
+def c11, -15, -0.6052932739257812, -16, -0.5789794921875
+def c12, -17, -0.5526657104492188, -18, -0.5263519287109375
+def c13, -19, -0.5000381469726562, -20, -0.473724365234375
+def c14, -21, -0.44741058349609375, -22, -0.4210968017578125
+def c15, -23, -0.39478302001953125, -24, -0.36846923828125
+def c16, -25, -0.34215545654296875, -26, -0.3158416748046875
+def c17, -27, -0.28952789306640625, -28, -0.263214111328125
+def c18, -29, -0.23689842224121094, -30, -0.21058273315429688
+def c19, -31, -0.1842670440673828, -32, -0.15795135498046875
+def c20, -33, -0.1316356658935547, -34, -0.10531997680664062
+def c21, -35, -0.07900428771972656, -36, -0.0526885986328125
+def c22, -37, -0.026372909545898438, -38, 13
+def c23, 0.0076923370361328125, -0.9923095703125, 0.08461570739746094, -0.9153823852539062
+def c24, 0.16153907775878906, -0.8384628295898438, 0.2384624481201172, 3
+def c25, -0.76153564453125, 0.3153839111328125, 4, -0.6846160888671875
+def c26, 0.3923072814941406, 5, -0.607696533203125, 0.46923065185546875
+def c27, 6, -0.5307693481445312, 0.5461578369140625, 7
+def c28, -0.4538421630859375, 0.623077392578125, 8, -0.376922607421875
+def c29, 0.6999969482421875, 9, -0.3000030517578125, 0.77691650390625
+def c30, 10, -0.22308349609375, 0.8538360595703125, 11
+def c31, -0.1461639404296875, 0.930755615234375, 12, -0.069244384765625
+def c32, 1.0076751708984375, 0, 0, 0
 dcl t0.xy
 dcl t1.xyz
 dcl t2.xyz
@@ -29,448 +43,446 @@ nrm r0.xyz, t1.xyz
 mul r1.xy, r0.xy, c0.x
 mul r1.z, r0.z, c4.x
 rcp r1.z, r1.z
-dsx r0.xy, t0.xy
-dsy r0.zw, t0.xxxy
-mad r2.xy, -r1.xy, r1.z, t0.xy
-mad r2.zw, -r1.xxxy, r1.z, r2.xxxy
-mad r3.xy, -r1.xy, r1.z, r2.zw
-mad r3.zw, -r1.xxxy, r1.z, r3.xxxy
-mad r4.xy, -r1.xy, r1.z, r3.zw
-mad r4.zw, -r1.xxxy, r1.z, r4.xxxy
-mad r5.xy, -r1.xy, r1.z, r4.zw
-mad r5.zw, -r1.xxxy, r1.z, r5.xxxy
+mul r0.xy, r1.xy, r1.z
+dsx r0.zw, t0.xxxy
+dsy r1.xy, t0.xy
+add r1.zw, t0.xxxy, -r0.xxxy
+mad r2.xy, r0.xy, c4.y, t0.xy
+mad r2.zw, r0.xxxy, c4.z, t0.xxxy
+mad r3.xy, r0.xy, c4.w, t0.xy
+mad r3.zw, r0.xxxy, c5.x, t0.xxxy
+mad r4.xy, r0.xy, c5.y, t0.xy
+mad r4.zw, r0.xxxy, c5.z, t0.xxxy
+mad r5.xy, r0.xy, c5.w, t0.xy
 mov r7.xy, r0.zw
-texldd r6, t0, s0, r0, r7
-mov r8.xy, r0.zw
-texldd r7, r2, s0, r0, r8
-mov r9.xy, r2.zw
-mov r10.xy, r0.zw
-texldd r8, r9, s0, r0, r10
-mov r10.xy, r0.zw
-texldd r9, r3, s0, r0, r10
-mov r11.xy, r3.zw
-mov r12.xy, r0.zw
-texldd r10, r11, s0, r0, r12
-mov r12.xy, r0.zw
-texldd r11, r4, s0, r0, r12
-mov r13.xy, r4.zw
-mov r14.xy, r0.zw
-texldd r12, r13, s0, r0, r14
-mov r14.xy, r0.zw
-texldd r13, r5, s0, r0, r14
-mov r15.xy, r5.zw
-mov r16.xy, r0.zw
-texldd r14, r15, s0, r0, r16
+texldd r6, t0, s0, r7, r1
+mov r8.xy, r1.zw
+mov r9.xy, r0.zw
+texldd r7, r8, s0, r9, r1
+mov r9.xy, r0.zw
+texldd r8, r2, s0, r9, r1
+mov r10.xy, r2.zw
+mov r11.xy, r0.zw
+texldd r9, r10, s0, r11, r1
+mov r11.xy, r0.zw
+texldd r10, r3, s0, r11, r1
+mov r12.xy, r3.zw
+mov r13.xy, r0.zw
+texldd r11, r12, s0, r13, r1
+mov r13.xy, r0.zw
+texldd r12, r4, s0, r13, r1
+mov r14.xy, r4.zw
+mov r15.xy, r0.zw
+texldd r13, r14, s0, r15, r1
+mov r15.xy, r0.zw
+texldd r14, r5, s0, r15, r1
 nrm r15.xyz, t2.xyz
-add r1.w, r6.w, c3.z
-cmp r6, r1.w, r6, r7
-cmp r2.xy, r1.w, t0.xy, r2.xy
-add r15.w, r7.w, c4.y
-cmp r15.w, r15.w, c3.x, c3.y
-cmp r1.w, r1.w, c3.x, r15.w
-cmp r6, -r1.w, r6, r8
-cmp r2.xy, -r1.w, r2.xy, r2.zw
-add r15.w, r8.w, c4.z
-cmp r1.w, r15.w, c3.x, r1.w
-cmp r6, -r1.w, r6, r9
-cmp r3.xy, -r1.w, r2.xy, r3.xy
-add r15.w, r9.w, c4.w
-cmp r1.w, r15.w, c3.x, r1.w
-cmp r2, -r1.w, r6, r10
-cmp r3.xy, -r1.w, r3.xy, r3.zw
-add r15.w, r10.w, c5.x
-cmp r1.w, r15.w, c3.x, r1.w
-cmp r2, -r1.w, r2, r11
-cmp r4.xy, -r1.w, r3.xy, r4.xy
-add r15.w, r11.w, c5.y
-cmp r1.w, r15.w, c3.x, r1.w
-cmp r2, -r1.w, r2, r12
-cmp r3.xy, -r1.w, r4.xy, r4.zw
-add r15.w, r12.w, c5.z
-cmp r1.w, r15.w, c3.x, r1.w
-cmp r2, -r1.w, r2, r13
-cmp r5.xy, -r1.w, r3.xy, r5.xy
-add r15.w, r13.w, c5.w
-cmp r1.w, r15.w, c3.x, r1.w
-cmp r2, -r1.w, r2, r14
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r14.w, c6.x
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c6.y
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c6.z
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c6.w
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c7.x
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c7.y
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c7.z
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c7.w
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c8.x
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c8.y
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c8.z
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c8.w
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c9.x
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c9.y
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c9.z
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c9.w
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c10.x
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c10.y
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c10.z
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c10.w
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c11.x
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c11.y
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c11.z
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c11.w
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c12.x
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c12.y
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c12.z
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c12.w
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c13.x
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c13.y
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c13.z
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c13.w
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c14.x
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c14.y
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c14.z
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c14.w
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c15.x
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c15.y
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r4.xy, r5.zw
-mov r6.xy, r0.zw
-texldd r3, r4, s0, r0, r6
-cmp r2, -r1.w, r2, r3
-cmp r5.xy, -r1.w, r5.xy, r5.zw
-add r15.w, r3.w, c15.z
-cmp r1.w, r15.w, c3.x, r1.w
-mad r5.zw, -r1.xxxy, r1.z, r5.zzzw
-mov r1.xy, r5.zw
+add r15.w, r6.w, c3.z
+cmp r6, r15.w, r6, r7
+cmp r1.zw, r15.w, t0.xxxy, r1.zzzw
+add r5.z, r7.w, c6.x
+cmp r5.z, r5.z, c3.x, c3.y
+cmp r15.w, r15.w, c3.x, r5.z
+cmp r6, -r15.w, r6, r8
+cmp r1.zw, -r15.w, r1.zzzw, r2.xxxy
+add r2.x, r8.w, c6.y
+cmp r15.w, r2.x, c3.x, r15.w
+cmp r6, -r15.w, r6, r9
+cmp r1.zw, -r15.w, r1.zzzw, r2.zzzw
+add r5.z, r9.w, c6.z
+cmp r15.w, r5.z, c3.x, r15.w
+cmp r2, -r15.w, r6, r10
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r10.w, c6.w
+cmp r15.w, r3.x, c3.x, r15.w
+cmp r2, -r15.w, r2, r11
+cmp r1.zw, -r15.w, r1.zzzw, r3.zzzw
+add r5.z, r11.w, c7.x
+cmp r15.w, r5.z, c3.x, r15.w
+cmp r2, -r15.w, r2, r12
+cmp r1.zw, -r15.w, r1.zzzw, r4.xxxy
+add r4.x, r12.w, c7.y
+cmp r15.w, r4.x, c3.x, r15.w
+cmp r2, -r15.w, r2, r13
+cmp r1.zw, -r15.w, r1.zzzw, r4.zzzw
+add r5.z, r13.w, c7.z
+cmp r15.w, r5.z, c3.x, r15.w
+cmp r2, -r15.w, r2, r14
+cmp r1.zw, -r15.w, r1.zzzw, r5.xxxy
+add r3.x, r14.w, c7.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c8.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c8.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c8.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c8.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c9.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c9.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c9.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c9.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c10.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c10.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c10.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c10.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c11.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c11.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c11.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c11.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c12.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c12.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c12.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c12.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c13.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c13.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c13.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c13.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c14.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c14.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c14.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c14.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c15.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c15.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c15.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c15.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c16.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c16.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c16.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c16.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c17.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c17.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c17.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c17.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c18.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c18.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c18.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c18.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c19.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c19.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c19.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c19.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c20.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c20.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c20.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c20.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c21.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c21.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c21.z, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c21.w
+cmp r15.w, r3.x, c3.x, r15.w
+mad r3.xy, r0.xy, c22.x, t0.xy
+mov r5.xy, r0.zw
+texldd r4, r3, s0, r5, r1
+cmp r2, -r15.w, r2, r4
+cmp r1.zw, -r15.w, r1.zzzw, r3.xxxy
+add r3.x, r4.w, c22.y
+cmp r15.w, r3.x, c3.x, r15.w
+mad r0.xy, r0.xy, c22.z, t0.xy
 mov r4.xy, r0.zw
-texldd r3, r1, s0, r0, r4
-cmp r2, -r1.w, r2, r3
-cmp r1.xy, -r1.w, r5.xy, r5.zw
+texldd r3, r0, s0, r4, r1
+cmp r2, -r15.w, r2, r3
+cmp r0.xy, -r15.w, r1.zw, r0.xy
 mad r3.xyz, r2.xyz, c3.w, c3.z
 nrm r4.xyz, r3.xyz
 mov r5.xy, r0.zw
-texldd r3, r1, s1, r0, r5
+texldd r3, r0, s1, r5, r1
 dp3 r15.w, r4.xyz, r15.xyz
 max r15.w, r15.w, c3.x
 mul r1.zw, r15.xxxy, c0.x
-mul r15.x, r15.z, c15.w
+mul r15.x, r15.z, c22.w
 rcp r15.x, r15.x
-add r15.y, r2.w, c16.x
-add r15.z, r2.w, -r15.y
-add r4.x, r2.w, c16.y
-cmp r4.x, r4.x, c3.x, c3.y
-cmp r15.z, r15.z, c3.x, r4.x
-add r4.x, r2.w, c16.z
-mad r1.xy, r1.zw, r15.x, r1.xy
-mov r6.xy, r0.zw
-texldd r5, r1, s0, r0, r6
-cmp r15.y, -r15.z, r15.y, r4.x
-cmp r4.y, -r15.z, r2.w, r5.w
-add r4.x, r5.w, -r4.x
-add r4.z, r2.w, c16.w
-cmp r4.z, r4.z, c3.x, c3.y
-cmp r4.x, r4.x, c3.x, r4.z
-mul r15.z, r15.z, r4.x
-add r4.x, r2.w, c17.x
-mad r1.xy, r1.zw, r15.x, r1.xy
-mov r6.xy, r0.zw
-texldd r5, r1, s0, r0, r6
-cmp r15.y, -r15.z, r15.y, r4.x
-cmp r4.y, -r15.z, r4.y, r5.w
-add r4.x, r5.w, -r4.x
-add r4.z, r2.w, c17.y
-cmp r4.z, r4.z, c3.x, c3.y
-cmp r4.x, r4.x, c3.x, r4.z
-mul r15.z, r15.z, r4.x
-add r4.x, r2.w, c17.z
-mad r1.xy, r1.zw, r15.x, r1.xy
-mov r6.xy, r0.zw
-texldd r5, r1, s0, r0, r6
-cmp r15.y, -r15.z, r15.y, r4.x
-cmp r4.y, -r15.z, r4.y, r5.w
-add r4.x, r5.w, -r4.x
-add r4.z, r2.w, c17.w
-cmp r4.z, r4.z, c3.x, c3.y
-cmp r4.x, r4.x, c3.x, r4.z
-mul r15.z, r15.z, r4.x
-add r4.x, r2.w, c18.x
-mad r1.xy, r1.zw, r15.x, r1.xy
-mov r6.xy, r0.zw
-texldd r5, r1, s0, r0, r6
-cmp r15.y, -r15.z, r15.y, r4.x
-cmp r4.y, -r15.z, r4.y, r5.w
-add r4.x, r5.w, -r4.x
-add r4.z, r2.w, c18.y
-cmp r4.z, r4.z, c3.x, c3.y
-cmp r4.x, r4.x, c3.x, r4.z
-mul r15.z, r15.z, r4.x
-add r4.x, r2.w, c18.z
-mad r4.zw, r1.zzzw, r15.x, r1.xxxy
-mov r1.xy, r4.zw
+mul r1.zw, r1.zzzw, r15.x
+add r15.x, r2.w, c23.x
+add r15.y, r2.w, -r15.x
+add r15.z, r2.w, c23.y
+cmp r15.z, r15.z, c3.x, c3.y
+cmp r15.y, r15.y, c3.x, r15.z
+add r15.z, r2.w, c23.z
+add r4.xy, r0.xy, r1.zw
+mov r5.xy, r0.zw
+texldd r4, r4, s0, r5, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r4.x, -r15.y, r2.w, r4.w
+add r15.z, r4.w, -r15.z
+add r4.y, r2.w, c23.w
+cmp r4.y, r4.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r4.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c24.x
+mad r4.yz, r1.zzw, c3.w, r0.xxy
+mov r6.xy, r4.yz
+mov r7.xy, r0.zw
+texldd r5, r6, s0, r7, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r5.x, -r15.y, r4.x, r5.w
+add r15.z, r5.w, -r15.z
+add r5.y, r2.w, c24.y
+cmp r5.y, r5.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r5.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c24.z
+mad r5.yz, r1.zzw, c24.w, r0.xxy
+mov r6.xy, r5.yz
+mov r7.xy, r0.zw
+texldd r4, r6, s0, r7, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r4.x, -r15.y, r5.x, r4.w
+add r15.z, r4.w, -r15.z
+add r4.y, r2.w, c25.x
+cmp r4.y, r4.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r4.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c25.y
+mad r4.yz, r1.zzw, c25.z, r0.xxy
+mov r6.xy, r4.yz
+mov r7.xy, r0.zw
+texldd r5, r6, s0, r7, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r5.x, -r15.y, r4.x, r5.w
+add r15.z, r5.w, -r15.z
+add r5.y, r2.w, c25.w
+cmp r5.y, r5.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r5.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c26.x
+mad r5.yz, r1.zzw, c26.y, r0.xxy
+mov r6.xy, r5.yz
+mov r7.xy, r0.zw
+texldd r4, r6, s0, r7, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r4.x, -r15.y, r5.x, r4.w
+add r15.z, r4.w, -r15.z
+add r4.y, r2.w, c26.z
+cmp r4.y, r4.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r4.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c26.w
+mad r4.yz, r1.zzw, c27.x, r0.xxy
+mov r6.xy, r4.yz
+mov r7.xy, r0.zw
+texldd r5, r6, s0, r7, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r5.x, -r15.y, r4.x, r5.w
+add r15.z, r5.w, -r15.z
+add r5.y, r2.w, c27.y
+cmp r5.y, r5.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r5.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c27.z
+mad r5.yz, r1.zzw, c27.w, r0.xxy
+mov r6.xy, r5.yz
+mov r7.xy, r0.zw
+texldd r4, r6, s0, r7, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r4.x, -r15.y, r5.x, r4.w
+add r15.z, r4.w, -r15.z
+add r4.y, r2.w, c28.x
+cmp r4.y, r4.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r4.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c28.y
+mad r4.yz, r1.zzw, c28.z, r0.xxy
+mov r6.xy, r4.yz
+mov r7.xy, r0.zw
+texldd r5, r6, s0, r7, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r5.x, -r15.y, r4.x, r5.w
+add r15.z, r5.w, -r15.z
+add r5.y, r2.w, c28.w
+cmp r5.y, r5.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r5.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c29.x
+mad r5.yz, r1.zzw, c29.y, r0.xxy
+mov r6.xy, r5.yz
+mov r7.xy, r0.zw
+texldd r4, r6, s0, r7, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r4.x, -r15.y, r5.x, r4.w
+add r15.z, r4.w, -r15.z
+add r4.y, r2.w, c29.z
+cmp r4.y, r4.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r4.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c29.w
+mad r4.yz, r1.zzw, c30.x, r0.xxy
+mov r6.xy, r4.yz
+mov r7.xy, r0.zw
+texldd r5, r6, s0, r7, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r5.x, -r15.y, r4.x, r5.w
+add r15.z, r5.w, -r15.z
+add r5.y, r2.w, c30.y
+cmp r5.y, r5.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r5.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c30.z
+mad r5.yz, r1.zzw, c30.w, r0.xxy
+mov r6.xy, r5.yz
+mov r7.xy, r0.zw
+texldd r4, r6, s0, r7, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r4.x, -r15.y, r5.x, r4.w
+add r15.z, r4.w, -r15.z
+add r4.y, r2.w, c31.x
+cmp r4.y, r4.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r4.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c31.y
+mad r4.yz, r1.zzw, c31.z, r0.xxy
+mov r6.xy, r4.yz
+mov r7.xy, r0.zw
+texldd r5, r6, s0, r7, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r5.x, -r15.y, r4.x, r5.w
+add r15.z, r5.w, -r15.z
+add r5.y, r2.w, c31.w
+cmp r5.y, r5.y, c3.x, c3.y
+cmp r15.z, r15.z, c3.x, r5.y
+mul r15.y, r15.y, r15.z
+add r15.z, r2.w, c32.x
+mad r0.xy, r1.zw, c22.w, r0.xy
 mov r2.xy, r0.zw
-texldd r0, r1, s0, r0, r2
-cmp r15.x, -r15.z, r15.y, r4.x
-cmp r15.y, -r15.z, r4.y, r0.w
+texldd r0, r0, s0, r2, r1
+cmp r15.x, -r15.y, r15.x, r15.z
+cmp r15.y, -r15.y, r5.x, r0.w
 add r15.x, r15.y, -r15.x
 cmp r15.x, r15.x, c3.x, c3.y
 cmp r15.x, -r15.w, c3.x, r15.x
@@ -479,6 +491,6 @@ mad r0.xyz, r15.yzw, r15.x, c2.x
 mul r0.xyz, r3.xyz, r0.xyz
 mov r0.w, r3.w
 mov oC0, r0
-// smcheck: 471 slots (54 texture, 417 arithmetic)
-// emit_asm: 99 legalisation slots not in that count (54 gradient operand, 44 texld coordinate, 1 vec of a computed value)
+// smcheck: 497 slots (53 texture, 444 arithmetic)
+// emit_asm: 69 legalisation slots not in that count (53 gradient operand, 15 texld coordinate, 1 vec of a computed value)
 

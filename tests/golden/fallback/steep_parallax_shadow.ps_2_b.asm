@@ -4,32 +4,23 @@ ps_2_x
 // ambient c2
 // normalBumpMap s0
 // colorMap s1
-def c3, -1, 2, 0, 1
-def c4, 48, 0.002083331346511841, -0.9979171752929688, 0.022916555404663086
-def c5, -0.977081298828125, 0.04374980926513672, -0.9562530517578125, 0.06458282470703125
-def c6, -0.9354171752929688, 0.08541584014892578, -0.914581298828125, 0.10624885559082031
-def c7, -0.8937530517578125, 0.12708282470703125, -0.8729171752929688, 0.1479167938232422
-def c8, -0.852081298828125, 0.16875076293945312, -0.8312530517578125, 0.18958473205566406
-def c9, -0.8104171752929688, 0.210418701171875, -0.789581298828125, 0.23125267028808594
-def c10, -0.7687454223632812, 0.2520866394042969, -0.7479095458984375, 0.272918701171875
-def c11, -0.727081298828125, 0.2937507629394531, -0.7062530517578125, 0.31458282470703125
-def c12, -0.6854171752929688, 0.3354148864746094, -0.664581298828125, 0.3562469482421875
-def c13, -0.6437530517578125, 0.3770790100097656, -0.6229248046875, 0.39791107177734375
-def c14, -0.6020889282226562, 0.4187431335449219, -0.5812530517578125, 0.4395751953125
-def c15, -0.5604248046875, 0.4604072570800781, -0.5395965576171875, 0.48123931884765625
-def c16, -0.5187606811523438, 0.5020751953125, -0.4979248046875, 0.5229110717773438
-def c17, -0.47708892822265625, 0.5437469482421875, -0.4562530517578125, 0.5645828247070312
-def c18, -0.43541717529296875, 0.585418701171875, -0.414581298828125, 0.6062545776367188
-def c19, -0.39374542236328125, 0.6270904541015625, -0.3729095458984375, 0.6479263305664062
-def c20, -0.35207366943359375, 0.66876220703125, -0.33123779296875, 0.6895980834960938
-def c21, -0.31040191650390625, 0.7104339599609375, -0.2895660400390625, 0.7312698364257812
-def c22, -0.26873016357421875, 0.752105712890625, -0.247894287109375, 0.7729415893554688
-def c23, -0.22705841064453125, 0.7937774658203125, -0.2062225341796875, 0.8146133422851562
-def c24, -0.18538665771484375, 0.83544921875, -0.16455078125, 0.8562850952148438
-def c25, -0.14371490478515625, 0.8771209716796875, -0.1228790283203125, 0.8979568481445312
-def c26, -0.10204315185546875, 0.918792724609375, -0.081207275390625, 0.9396286010742188
-def c27, -0.06037139892578125, 0.9604644775390625, -0.0395355224609375, 0.9813003540039062
-def c28, -0.01869964599609375, 1.00213623046875, 0, 0
+def c3, 0, 1, -1, 2
+def c4, 29, -2, -3, -4
+def c5, -5, -6, -7, -8
+def c6, -9, -10, -11, -12
+def c7, -13, -14, -0.96551513671875, -0.9310302734375
+def c8, -0.89654541015625, -0.862060546875, -0.82757568359375, -0.7930908203125
+def c9, -0.75860595703125, -0.72412109375, -0.68963623046875, -0.6551513671875
+def c10, -0.62066650390625, -0.586181640625, -0.55169677734375, -0.5172119140625
+def c11, -15, -0.48272705078125, -16, -0.4482421875
+def c12, -17, -0.41375732421875, -18, -0.3792724609375
+def c13, -19, -0.34478759765625, -20, -0.310302734375
+def c14, -21, -0.27581787109375, -22, -0.2413349151611328
+def c15, -23, -0.20685195922851562, -24, -0.17236900329589844
+def c16, -25, -0.13788604736328125, -26, -0.10340309143066406
+def c17, -27, -0.06892013549804688, -28, -0.03443717956542969
+def c18, -29, 0.05000019073486328, -0.9499969482421875, 0.5500030517578125
+def c19, -0.4499969482421875, 1.0500030517578125, 0, 0
 dcl t0.xy
 dcl t1.xyz
 dcl t2.xyz
@@ -37,593 +28,272 @@ dcl_2d s0
 dcl_2d s1
 nrm r0.xyz, t1
 mul r1.xy, r0, c0.x
-rcp r1.z, r0.z
-mad r0.xy, -r1, r1.z, t0
-texld r1, t0, s0
-texld r2, r0, s0
-nrm r3.xyz, t2
-add r3.w, r1.w, c3.x
-cmp r0.xy, r3.w, t0, r0
-mul r0.z, r3.x, c0.x
-mul r0.w, r3.y, c0.x
-mul r4.x, r3.z, c4.x
-rcp r4.x, r4.x
-mad r4.y, r0.z, r4.x, r0.x
-mad r4.z, r0.w, r4.x, r0.y
-mad r5.x, r0.z, r4.x, r4.y
-mad r5.y, r0.w, r4.x, r4.z
-mad r5.z, r0.z, r4.x, r5.x
-mad r5.w, r0.w, r4.x, r5.y
-mad r6.x, r0.z, r4.x, r5.z
-mad r6.y, r0.w, r4.x, r5.w
-mad r6.z, r0.z, r4.x, r6.x
-mad r6.w, r0.w, r4.x, r6.y
-mad r7.x, r0.z, r4.x, r6.z
-mad r7.y, r0.w, r4.x, r6.w
-mad r7.z, r0.z, r4.x, r7.x
-mad r7.w, r0.w, r4.x, r7.y
-mad r8.x, r0.z, r4.x, r7.z
-mad r8.y, r0.w, r4.x, r7.w
-mad r8.z, r0.z, r4.x, r8.x
-mad r8.w, r0.w, r4.x, r8.y
-mad r9.x, r0.z, r4.x, r8.z
-mad r9.y, r0.w, r4.x, r8.w
-mad r9.z, r0.z, r4.x, r9.x
-mad r9.w, r0.w, r4.x, r9.y
-mad r10.x, r0.z, r4.x, r9.z
-mad r10.y, r0.w, r4.x, r9.w
-mad r10.z, r0.z, r4.x, r10.x
-mad r10.w, r0.w, r4.x, r10.y
-mad r11.x, r0.z, r4.x, r10.z
-mad r11.y, r0.w, r4.x, r10.w
-mad r11.z, r0.z, r4.x, r11.x
-mad r11.w, r0.w, r4.x, r11.y
-mad r12.x, r0.z, r4.x, r11.z
-mad r12.y, r0.w, r4.x, r11.w
-mad r12.z, r0.z, r4.x, r12.x
-mad r12.w, r0.w, r4.x, r12.y
-mad r13.x, r0.z, r4.x, r12.z
-mad r13.y, r0.w, r4.x, r12.w
-mad r13.z, r0.z, r4.x, r13.x
-mad r13.w, r0.w, r4.x, r13.y
-mad r14.x, r0.z, r4.x, r13.z
-mad r14.y, r0.w, r4.x, r13.w
-mad r14.z, r0.z, r4.x, r14.x
-mad r14.w, r0.w, r4.x, r14.y
-mad r15.x, r0.z, r4.x, r14.z
-mad r15.y, r0.w, r4.x, r14.w
-mad r15.z, r0.z, r4.x, r15.x
-mad r15.w, r0.w, r4.x, r15.y
-mad r16.x, r0.z, r4.x, r15.z
-mad r16.y, r0.w, r4.x, r15.w
-texld r17, r0, s1
-mov r0.xy, r4.yzxw
-texld r18, r0, s0
-texld r19, r5, s0
-mov r0.x, r5.z
-mov r0.y, r5.w
-texld r5, r0, s0
+mul r1.z, r0.z, c4.x
+rcp r1.z, r1.z
+mul r0.xy, r1, r1.z
+add r0.z, t0.x, -r0.x
+add r0.w, t0.y, -r0.y
+mad r1.xy, r0, c4.y, t0
+mad r1.z, r0.x, c4.z, t0.x
+mad r1.w, r0.y, c4.z, t0.y
+mad r2.xy, r0, c4.w, t0
+mad r2.z, r0.x, c5.x, t0.x
+mad r2.w, r0.y, c5.x, t0.y
+mad r3.xy, r0, c5.y, t0
+mad r3.z, r0.x, c5.z, t0.x
+mad r3.w, r0.y, c5.z, t0.y
+mad r4.xy, r0, c5.w, t0
+mad r4.z, r0.x, c6.x, t0.x
+mad r4.w, r0.y, c6.x, t0.y
+mad r5.xy, r0, c6.y, t0
+mad r5.z, r0.x, c6.z, t0.x
+mad r5.w, r0.y, c6.z, t0.y
+mad r6.xy, r0, c6.w, t0
+mad r6.z, r0.x, c7.x, t0.x
+mad r6.w, r0.y, c7.x, t0.y
+mad r7.xy, r0, c7.y, t0
+texld r8, t0, s0
+mov r10.x, r0.z
+mov r10.y, r0.w
+texld r9, r10, s0
+texld r10, r1, s0
+mov r12.x, r1.z
+mov r12.y, r1.w
+texld r11, r12, s0
+texld r12, r2, s0
+mov r14.x, r2.z
+mov r14.y, r2.w
+texld r13, r14, s0
+texld r14, r3, s0
+mov r16.x, r3.z
+mov r16.y, r3.w
+texld r15, r16, s0
+texld r16, r4, s0
+mov r18.x, r4.z
+mov r18.y, r4.w
+texld r17, r18, s0
+texld r18, r5, s0
+mov r20.x, r5.z
+mov r20.y, r5.w
+texld r19, r20, s0
 texld r20, r6, s0
-mov r0.x, r6.z
-mov r0.y, r6.w
-texld r6, r0, s0
-texld r21, r7, s0
-mov r0.x, r7.z
-mov r0.y, r7.w
-texld r7, r0, s0
-texld r22, r8, s0
-mov r0.x, r8.z
-mov r0.y, r8.w
-texld r8, r0, s0
-texld r23, r9, s0
-mov r0.x, r9.z
-mov r0.y, r9.w
-texld r9, r0, s0
-texld r24, r10, s0
-mov r0.x, r10.z
-mov r0.y, r10.w
-texld r10, r0, s0
-texld r25, r11, s0
-mov r0.x, r11.z
-mov r0.y, r11.w
-texld r11, r0, s0
-texld r26, r12, s0
-mov r0.x, r12.z
-mov r0.y, r12.w
-texld r12, r0, s0
-texld r27, r13, s0
-mov r0.x, r13.z
-mov r0.y, r13.w
-texld r13, r0, s0
-texld r28, r14, s0
-mov r0.x, r14.z
-mov r0.y, r14.w
-texld r14, r0, s0
-texld r29, r15, s0
-mov r0.x, r15.z
-mov r0.y, r15.w
-texld r15, r0, s0
-texld r30, r16, s0
-cmp r1, r3.w, r1, r2
-mad r4.yz, r1.zxyw, c3.y, c3.x
-mad r4.w, r1.z, c3.y, c3.x
-mov r2.xy, r4.yzxw
-mov r2.z, r4.w
-nrm r5.xyz, r2
-dp3 r0.x, r5, r3
-max r0.x, r0.x, c3.z
-add r0.y, r1.w, c4.y
-add r16.z, r1.w, -r0.y
-add r16.w, r1.w, c4.z
-cmp r16.w, r16.w, c3.z, c3.w
-cmp r16.z, r16.z, c3.z, r16.w
-add r16.w, r1.w, c4.w
-cmp r0.y, -r16.z, r0.y, r16.w
-cmp r4.y, -r16.z, r1.w, r18.w
-add r16.w, r18.w, -r16.w
-add r4.z, r1.w, c5.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r16.w, r16.w, c3.z, r4.z
-mul r4.z, r16.z, r16.w
-add r4.w, r1.w, c5.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r19.w
-add r4.w, r19.w, -r4.w
-add r16.z, r1.w, c5.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c5.w
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r5.w
-add r4.w, r5.w, -r4.w
-add r16.z, r1.w, c6.x
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c6.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r20.w
-add r4.w, r20.w, -r4.w
-add r16.z, r1.w, c6.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c6.w
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r6.w
-add r4.w, r6.w, -r4.w
-add r16.z, r1.w, c7.x
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c7.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r21.w
-add r4.w, r21.w, -r4.w
-add r16.z, r1.w, c7.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c7.w
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r7.w
-add r4.w, r7.w, -r4.w
-add r16.z, r1.w, c8.x
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c8.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r22.w
-add r4.w, r22.w, -r4.w
-add r16.z, r1.w, c8.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c8.w
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r8.w
-add r4.w, r8.w, -r4.w
-add r16.z, r1.w, c9.x
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c9.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r23.w
-add r4.w, r23.w, -r4.w
-add r16.z, r1.w, c9.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c9.w
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r9.w
-add r4.w, r9.w, -r4.w
-add r16.z, r1.w, c10.x
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c10.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r24.w
-add r4.w, r24.w, -r4.w
-add r16.z, r1.w, c10.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c10.w
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r10.w
-add r4.w, r10.w, -r4.w
-add r16.z, r1.w, c11.x
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c11.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r25.w
-add r4.w, r25.w, -r4.w
-add r16.z, r1.w, c11.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c11.w
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r11.w
-add r4.w, r11.w, -r4.w
-add r16.z, r1.w, c12.x
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c12.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r26.w
-add r4.w, r26.w, -r4.w
-add r16.z, r1.w, c12.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c12.w
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r12.w
-add r4.w, r12.w, -r4.w
-add r16.z, r1.w, c13.x
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c13.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r27.w
-add r4.w, r27.w, -r4.w
-add r16.z, r1.w, c13.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c13.w
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r13.w
-add r4.w, r13.w, -r4.w
-add r16.z, r1.w, c14.x
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c14.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r28.w
-add r4.w, r28.w, -r4.w
-add r16.z, r1.w, c14.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c14.w
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r14.w
-add r4.w, r14.w, -r4.w
-add r16.z, r1.w, c15.x
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c15.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r29.w
-add r4.w, r29.w, -r4.w
-add r16.z, r1.w, c15.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c15.w
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r15.w
-add r4.w, r15.w, -r4.w
-add r16.z, r1.w, c16.x
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c16.y
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r30.w
-add r4.w, r30.w, -r4.w
-add r16.z, r1.w, c16.z
-cmp r16.z, r16.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r16.z
-mul r4.z, r4.z, r4.w
-add r4.w, r1.w, c16.w
-mad r2.x, r0.z, r4.x, r16.x
-mad r2.y, r0.w, r4.x, r16.y
+mov r22.x, r6.z
+mov r22.y, r6.w
+texld r21, r22, s0
+texld r22, r7, s0
+nrm r23.xyz, t2
+add r23.w, r8.w, c3.z
+cmp r8, r23.w, r8, r9
+cmp r0.z, r23.w, t0.x, r0.z
+cmp r0.w, r23.w, t0.y, r0.w
+add r7.z, r9.w, c7.z
+cmp r7.z, r7.z, c3.x, c3.y
+cmp r23.w, r23.w, c3.x, r7.z
+cmp r8, -r23.w, r8, r10
+cmp r0.z, -r23.w, r0.z, r1.x
+cmp r0.w, -r23.w, r0.w, r1.y
+add r1.x, r10.w, c7.w
+cmp r23.w, r1.x, c3.x, r23.w
+cmp r8, -r23.w, r8, r11
+cmp r0.zw, -r23.w, r0, r1
+add r7.z, r11.w, c8.x
+cmp r23.w, r7.z, c3.x, r23.w
+cmp r1, -r23.w, r8, r12
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r12.w, c8.y
+cmp r23.w, r2.x, c3.x, r23.w
+cmp r1, -r23.w, r1, r13
+cmp r0.zw, -r23.w, r0, r2
+add r7.z, r13.w, c8.z
+cmp r23.w, r7.z, c3.x, r23.w
+cmp r1, -r23.w, r1, r14
+cmp r0.z, -r23.w, r0.z, r3.x
+cmp r0.w, -r23.w, r0.w, r3.y
+add r3.x, r14.w, c8.w
+cmp r23.w, r3.x, c3.x, r23.w
+cmp r1, -r23.w, r1, r15
+cmp r0.zw, -r23.w, r0, r3
+add r7.z, r15.w, c9.x
+cmp r23.w, r7.z, c3.x, r23.w
+cmp r1, -r23.w, r1, r16
+cmp r0.z, -r23.w, r0.z, r4.x
+cmp r0.w, -r23.w, r0.w, r4.y
+add r4.x, r16.w, c9.y
+cmp r23.w, r4.x, c3.x, r23.w
+cmp r1, -r23.w, r1, r17
+cmp r0.zw, -r23.w, r0, r4
+add r7.z, r17.w, c9.z
+cmp r23.w, r7.z, c3.x, r23.w
+cmp r1, -r23.w, r1, r18
+cmp r0.z, -r23.w, r0.z, r5.x
+cmp r0.w, -r23.w, r0.w, r5.y
+add r5.x, r18.w, c9.w
+cmp r23.w, r5.x, c3.x, r23.w
+cmp r1, -r23.w, r1, r19
+cmp r0.zw, -r23.w, r0, r5
+add r7.z, r19.w, c10.x
+cmp r23.w, r7.z, c3.x, r23.w
+cmp r1, -r23.w, r1, r20
+cmp r0.z, -r23.w, r0.z, r6.x
+cmp r0.w, -r23.w, r0.w, r6.y
+add r6.x, r20.w, c10.y
+cmp r23.w, r6.x, c3.x, r23.w
+cmp r1, -r23.w, r1, r21
+cmp r0.zw, -r23.w, r0, r6
+add r7.z, r21.w, c10.z
+cmp r23.w, r7.z, c3.x, r23.w
+cmp r1, -r23.w, r1, r22
+cmp r0.z, -r23.w, r0.z, r7.x
+cmp r0.w, -r23.w, r0.w, r7.y
+add r2.x, r22.w, c10.w
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c11.x, t0
 texld r3, r2, s0
-cmp r0.y, -r4.z, r0.y, r4.w
-cmp r4.y, -r4.z, r4.y, r3.w
-add r4.w, r3.w, -r4.w
-add r2.z, r1.w, c17.x
-cmp r2.z, r2.z, c3.z, c3.w
-cmp r4.w, r4.w, c3.z, r2.z
-mul r2.z, r4.z, r4.w
-add r2.w, r1.w, c17.y
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c11.y
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c11.z, t0
 texld r3, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r3.x, -r2.z, r4.y, r3.w
-add r2.w, r3.w, -r2.w
-add r3.y, r1.w, c17.z
-cmp r3.y, r3.y, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r3.y
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c17.w
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
-texld r5, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r4.y, -r2.z, r3.x, r5.w
-add r2.w, r5.w, -r2.w
-add r4.z, r1.w, c18.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r4.z
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c18.y
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c11.w
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c12.x, t0
 texld r3, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r3.x, -r2.z, r4.y, r3.w
-add r2.w, r3.w, -r2.w
-add r3.y, r1.w, c18.z
-cmp r3.y, r3.y, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r3.y
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c18.w
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
-texld r5, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r4.y, -r2.z, r3.x, r5.w
-add r2.w, r5.w, -r2.w
-add r4.z, r1.w, c19.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r4.z
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c19.y
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c12.y
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c12.z, t0
 texld r3, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r3.x, -r2.z, r4.y, r3.w
-add r2.w, r3.w, -r2.w
-add r3.y, r1.w, c19.z
-cmp r3.y, r3.y, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r3.y
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c19.w
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
-texld r5, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r4.y, -r2.z, r3.x, r5.w
-add r2.w, r5.w, -r2.w
-add r4.z, r1.w, c20.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r4.z
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c20.y
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c12.w
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c13.x, t0
 texld r3, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r3.x, -r2.z, r4.y, r3.w
-add r2.w, r3.w, -r2.w
-add r3.y, r1.w, c20.z
-cmp r3.y, r3.y, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r3.y
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c20.w
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
-texld r5, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r4.y, -r2.z, r3.x, r5.w
-add r2.w, r5.w, -r2.w
-add r4.z, r1.w, c21.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r4.z
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c21.y
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c13.y
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c13.z, t0
 texld r3, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r3.x, -r2.z, r4.y, r3.w
-add r2.w, r3.w, -r2.w
-add r3.y, r1.w, c21.z
-cmp r3.y, r3.y, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r3.y
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c21.w
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
-texld r5, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r4.y, -r2.z, r3.x, r5.w
-add r2.w, r5.w, -r2.w
-add r4.z, r1.w, c22.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r4.z
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c22.y
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c13.w
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c14.x, t0
 texld r3, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r3.x, -r2.z, r4.y, r3.w
-add r2.w, r3.w, -r2.w
-add r3.y, r1.w, c22.z
-cmp r3.y, r3.y, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r3.y
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c22.w
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
-texld r5, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r4.y, -r2.z, r3.x, r5.w
-add r2.w, r5.w, -r2.w
-add r4.z, r1.w, c23.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r4.z
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c23.y
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c14.y
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c14.z, t0
 texld r3, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r3.x, -r2.z, r4.y, r3.w
-add r2.w, r3.w, -r2.w
-add r3.y, r1.w, c23.z
-cmp r3.y, r3.y, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r3.y
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c23.w
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
-texld r5, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r4.y, -r2.z, r3.x, r5.w
-add r2.w, r5.w, -r2.w
-add r4.z, r1.w, c24.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r4.z
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c24.y
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c14.w
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c15.x, t0
 texld r3, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r3.x, -r2.z, r4.y, r3.w
-add r2.w, r3.w, -r2.w
-add r3.y, r1.w, c24.z
-cmp r3.y, r3.y, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r3.y
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c24.w
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
-texld r5, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r4.y, -r2.z, r3.x, r5.w
-add r2.w, r5.w, -r2.w
-add r4.z, r1.w, c25.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r4.z
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c25.y
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c15.y
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c15.z, t0
 texld r3, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r3.x, -r2.z, r4.y, r3.w
-add r2.w, r3.w, -r2.w
-add r3.y, r1.w, c25.z
-cmp r3.y, r3.y, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r3.y
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c25.w
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
-texld r5, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r4.y, -r2.z, r3.x, r5.w
-add r2.w, r5.w, -r2.w
-add r4.z, r1.w, c26.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r4.z
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c26.y
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c15.w
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c16.x, t0
 texld r3, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r3.x, -r2.z, r4.y, r3.w
-add r2.w, r3.w, -r2.w
-add r3.y, r1.w, c26.z
-cmp r3.y, r3.y, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r3.y
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c26.w
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
-texld r5, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r4.y, -r2.z, r3.x, r5.w
-add r2.w, r5.w, -r2.w
-add r4.z, r1.w, c27.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r4.z
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c27.y
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c16.y
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c16.z, t0
 texld r3, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r3.x, -r2.z, r4.y, r3.w
-add r2.w, r3.w, -r2.w
-add r3.y, r1.w, c27.z
-cmp r3.y, r3.y, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r3.y
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c27.w
-mad r2.x, r0.z, r4.x, r2.x
-mad r2.y, r0.w, r4.x, r2.y
-texld r5, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r4.y, -r2.z, r3.x, r5.w
-add r2.w, r5.w, -r2.w
-add r4.z, r1.w, c28.x
-cmp r4.z, r4.z, c3.z, c3.w
-cmp r2.w, r2.w, c3.z, r4.z
-mul r2.z, r2.z, r2.w
-add r2.w, r1.w, c28.y
-mad r0.z, r0.z, r4.x, r2.x
-mad r0.w, r0.w, r4.x, r2.y
-mov r2.x, r0.z
-mov r2.y, r0.w
-texld r1, r2, s0
-cmp r0.y, -r2.z, r0.y, r2.w
-cmp r0.z, -r2.z, r4.y, r1.w
-add r0.y, r0.z, -r0.y
-cmp r0.y, r0.y, c3.z, c3.w
-cmp r0.y, -r0.x, c3.z, r0.y
-mul r0.z, c1.y, r0.x
-mul r0.w, c1.z, r0.x
-mul r0.x, c1.x, r0.x
-mov r1.x, r0.x
-mov r1.y, r0.z
-mov r1.z, r0.w
-mov r2.xyz, r0.y
-mad r0.xyz, r1, r2, c2.x
-mul r0.xyz, r17, r0
-mov r0.w, r17.w
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c16.w
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c17.x, t0
+texld r3, r2, s0
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c17.y
+cmp r23.w, r2.x, c3.x, r23.w
+mad r2.xy, r0, c17.z, t0
+texld r3, r2, s0
+cmp r1, -r23.w, r1, r3
+cmp r0.z, -r23.w, r0.z, r2.x
+cmp r0.w, -r23.w, r0.w, r2.y
+add r2.x, r3.w, c17.w
+cmp r23.w, r2.x, c3.x, r23.w
+mad r0.xy, r0, c18.x, t0
+texld r2, r0, s0
+cmp r1, -r23.w, r1, r2
+cmp r0.x, -r23.w, r0.z, r0.x
+cmp r0.y, -r23.w, r0.w, r0.y
+mad r2.xyz, r1, c3.w, c3.z
+nrm r3.xyz, r2
+texld r2, r0, s1
+dp3 r23.w, r3, r23
+max r23.w, r23.w, c3.x
+mul r0.z, r23.x, c0.x
+mul r0.w, r23.y, c0.x
+mul r23.x, r23.z, c3.w
+rcp r23.x, r23.x
+mul r0.zw, r0, r23.x
+add r23.x, r1.w, c18.y
+add r23.y, r1.w, -r23.x
+add r23.z, r1.w, c18.z
+cmp r23.z, r23.z, c3.x, c3.y
+cmp r23.y, r23.y, c3.x, r23.z
+add r23.z, r1.w, c18.w
+add r3.x, r0.x, r0.z
+add r3.y, r0.y, r0.w
+texld r3, r3, s0
+cmp r23.x, -r23.y, r23.x, r23.z
+cmp r3.x, -r23.y, r1.w, r3.w
+add r23.z, r3.w, -r23.z
+add r3.y, r1.w, c19.x
+cmp r3.y, r3.y, c3.x, c3.y
+cmp r23.z, r23.z, c3.x, r3.y
+mul r23.y, r23.y, r23.z
+add r23.z, r1.w, c19.y
+mad r3.y, r0.z, c3.w, r0.x
+mad r3.z, r0.w, c3.w, r0.y
+mov r1.xy, r3.yzxw
+texld r0, r1, s0
+cmp r23.x, -r23.y, r23.x, r23.z
+cmp r23.y, -r23.y, r3.x, r0.w
+add r23.x, r23.y, -r23.x
+cmp r23.x, r23.x, c3.x, c3.y
+cmp r23.x, -r23.w, c3.x, r23.x
+mul r23.yz, c1.zxyw, r23.w
+mul r23.w, c1.z, r23.w
+mad r0.xy, r23.yzxw, r23.x, c2.x
+mad r0.z, r23.w, r23.x, c2.x
+mul r0.xyz, r2, r0
+mov r0.w, r2.w
 mov oC0, r0
-// smcheck: 511 slots (51 texture, 460 arithmetic)
-// emit_asm: 84 legalisation slots not in that count (2 nrm operand, 4 swizzle cycle, 52 swizzle split, 25 texld coordinate, 1 vec of a computed value)
+// smcheck: 223 slots (33 texture, 190 arithmetic)
+// emit_asm: 51 legalisation slots not in that count (35 swizzle split, 15 texld coordinate, 1 vec of a computed value)
 
