@@ -10,10 +10,11 @@ from pathlib import Path
 import pytest
 
 from smcheck import __version__
-from smcheck.cli import build_parser, main
+from smcheck.cli import build_parser
 from smcheck.diagnostics import Diagnostic, Span
 from smcheck.findings import escape_data, escape_property, format_github, format_sarif, markdown_cell
 from smcheck.rules import BUDGET_RULES, RULES, budget_code
+from cliutil import smcheck, write
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -39,12 +40,6 @@ OVERRUNS = ["E-budget-arithmetic", "E-budget-total", "E-budget-executed-max"]
 FITS = "varying vec2 uv;\nvoid main() { gl_FragColor = vec4(uv, 0.0, 1.0); }\n"
 
 
-def smcheck(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    assert "Traceback" not in err
-    return code, out, err
-
 
 @pytest.fixture
 def project(tmp_path, monkeypatch):
@@ -52,12 +47,6 @@ def project(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     return tmp_path
 
-
-def write(folder: Path, name: str, text: str) -> Path:
-    path = folder / name
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text)
-    return path
 
 
 # ---------------------------------------------------------------- SARIF

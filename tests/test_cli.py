@@ -10,6 +10,7 @@ import pytest
 from PIL import Image
 
 from smcheck.cli import main
+from cliutil import smcheck
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "shaders" / "scenes"
@@ -23,12 +24,6 @@ def scene32(tmp_path):
     path.write_text(text)
     return path
 
-
-def smcheck(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    assert "Traceback" not in err
-    return code, out, err
 
 
 def test_run_writes_png_npy_and_heatmap(tmp_path, scene32, capsys):
@@ -156,7 +151,6 @@ def test_parse_and_budget_still_avoid_numpy():
 
 @pytest.mark.parametrize("emit, marker", [("ir", "= texld"), ("asm", "texld r"), ("glsl", "#version 330")])
 def test_ir_prints_the_compiled_program_in_each_form(capsys, emit, marker):
-    from smcheck.cli import main
 
     assert main(["ir", "shaders/ps20/normal_map.frag", "--emit", emit]) == 0
     out = capsys.readouterr().out
@@ -164,7 +158,6 @@ def test_ir_prints_the_compiled_program_in_each_form(capsys, emit, marker):
 
 
 def test_ir_reports_a_loop_ps_2_0_cannot_unroll(capsys):
-    from smcheck.cli import main
 
     assert main(["ir", "shaders/ps30/pom.frag", "--profile", "ps_2_0"]) == 1
     err = capsys.readouterr().err

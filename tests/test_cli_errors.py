@@ -21,19 +21,13 @@ from PIL import Image
 from smcheck.cli import main
 from smcheck import output
 from smcheck.output import finite_or_null
+from cliutil import smcheck
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENE_TEXT = (ROOT / "shaders" / "scenes" / "normal_map.toml").read_text().replace(
     "resolution = [512, 512]", "resolution = [16, 16]")
 MAIN = "void main() { gl_FragColor = vec4(1.0); }\n"
 
-
-def smcheck(capsys, *argv):
-    """Run the CLI in-process: (exit code, stdout, stderr); stderr never holds a traceback."""
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    assert "Traceback" not in err, err
-    return code, out, err
 
 
 def shader(tmp_path: Path, text: str | bytes, name: str = "s.frag") -> Path:

@@ -4,12 +4,11 @@ located errors for a bad configuration (docs/ci.md)."""
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import pytest
 
-from smcheck.cli import main
 from smcheck.config import CONFIG_NAME, find_config, load_config
+from cliutil import smcheck, write
 
 #: Fits ps_3_0 but not ps_2_0 once BIG is defined (3 x sin of a vec4: 111 arithmetic slots).
 SHADER = """varying vec2 uv;
@@ -32,24 +31,12 @@ void main() {
 """
 
 
-def smcheck(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    assert "Traceback" not in err
-    return code, out, err
-
 
 @pytest.fixture
 def project(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     return tmp_path
 
-
-def write(folder: Path, name: str, text: str) -> Path:
-    path = folder / name
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(text)
-    return path
 
 
 def budget_json(capsys, *argv) -> tuple[int, list[dict]]:

@@ -18,9 +18,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from smcheck.cli import main
 from smcheck.fallback import derive_fallback
 from smcheck.pipeline import Source
+from cliutil import smcheck
 
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = ROOT / "tests" / "golden" / "fallback"
@@ -38,12 +38,6 @@ def recorded(shader: Path, profile: str = "ps_2_0") -> dict:
 def case_id(case) -> str:
     return f"{case[0].stem}.{case[1]}"
 
-
-def smcheck(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    assert "Traceback" not in err
-    return code, out, err
 
 
 @pytest.fixture(scope="module")

@@ -8,18 +8,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from smcheck.cli import main
+from cliutil import smcheck
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "shaders" / "scenes"
 HAND_WRITTEN = ROOT / "shaders" / "ps20" / "steep_parallax_fallback.frag"
 
-
-def smcheck(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    assert "Traceback" not in err
-    return code, out, err
 
 
 def small_scene(tmp_path: Path, name: str, size: int = 96) -> Path:

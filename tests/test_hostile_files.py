@@ -9,19 +9,13 @@ from pathlib import Path
 
 import pytest
 
-from smcheck.cli import main
+from cliutil import smcheck
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENE_TEXT = (ROOT / "shaders" / "scenes" / "normal_map.toml").read_text().replace(
     "resolution = [512, 512]", "resolution = [8, 8]")
 SECRET = "root:x:0:0:secret-line\n"
 
-
-def smcheck(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    assert "Traceback" not in err, err
-    return code, out, err
 
 
 def scene_with(folder: Path, shader: str | None = None, texture: str | None = None) -> Path:

@@ -6,10 +6,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from smcheck.cli import main
 from smcheck.frontend.load import compile_source
 from smcheck.gpu.glsl330 import to_glsl330
 from smcheck.scene.schema import parse_scene
+from cliutil import smcheck
 
 LENGTH = """#version 120
 uniform float w[3];
@@ -38,12 +38,6 @@ power = 2.0
 # the expected colour: sum(lightDir) * color * power, m[1][1].x + w[2]
 EXPECTED = [(0.4 + 0.1) * 1.0 * 2.0, (-0.3 + 0.2) * 0.5 * 2.0, (0.866 + 0.3) * 0.25 * 2.0, 7.0 + 0.25]
 
-
-def smcheck(capsys, *argv):
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    assert "Traceback" not in err, err
-    return code, out, err
 
 
 def make_scene(tmp_path, shader: str, body: str = ""):
