@@ -48,7 +48,6 @@ import numpy as np
 from smcheck.ir import nodes as ir
 from smcheck.diagnostics import SmcheckError
 from smcheck.ir.ops import OPS, TEXTURE_OPS
-from smcheck.ir.ops import _dot as _dot_product
 from smcheck.backends.limits import GUARD_LIMITS, Limits  # noqa: F401  (part of this module's interface)
 from smcheck.backends.precision import PrecisionMode, precision_mode
 
@@ -180,18 +179,9 @@ Step = Callable[[_Ctx], "np.ndarray | None"]
 
 
 #: The conventions for what GLSL leaves undefined (``smcheck run --ub``): "d3d9" runs the op
-#: table's evaluators (D3D9 hardware: rsq, log and pow take |x|, normalize(0) = 0, a NaN goes
-#: through min/max); "gpu" what GL drivers (llvmpipe) give: NaN for sqrt, inversesqrt, log and pow
-#: of a negative and for normalize of a zero vector, and min/max return the other operand of a NaN.
+#: table's ``evaluate`` (D3D9 hardware: rsq, log and pow take |x|, normalize(0) = 0, a NaN goes
+#: through min/max); "gpu" its ``evaluate_gpu`` where an op has one (what GL drivers give).
 UB_CONVENTIONS = ("d3d9", "gpu")
-_GPU_EVALUATORS: dict[str, Callable] = {
-    "rsq": lambda xp, a: 1.0 / xp.sqrt(a),
-    "log": lambda xp, a: xp.log2(a),
-    "pow": lambda xp, a, b: xp.where(a < 0, xp.nan, xp.power(xp.abs(a), b)),
-    "nrm": lambda xp, a: a * (1.0 / xp.sqrt(_dot_product(xp, a, a))),
-    "min": lambda xp, a, b: xp.fmin(a, b),
-    "max": lambda xp, a, b: xp.fmax(a, b),
-}
 
 
 class _Compiler:
@@ -201,7 +191,8 @@ class _Compiler:
                  uniforms: dict[str, np.ndarray], samplers: Mapping[str, object],
                  derivatives: str, skip: "Skip | None" = None, ub: str = "d3d9"):
         self.program = program
-        self.evaluators = _GPU_EVALUATORS if ub == "gpu" else {}
+        self.evaluators = ({name: op.evaluate_gpu for name, op in OPS.items() if op.evaluate_gpu is not None}
+                           if ub == "gpu" else {})
         self.skip = skip or Skip()
         self.mode = mode
         self.dtype = mode.dtype

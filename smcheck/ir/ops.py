@@ -109,6 +109,9 @@ class OpDef:
     flow_weight: int = 1  # fxc's size of it when deciding to flatten an If or unroll a loop (flowrules)
     derivative: bool = False  # differences values across the pixel quad (dsx, dsy)
     implicit_lod: bool = False  # a fetch whose LOD comes from the quad's coordinate differences
+    #: what GL drivers (llvmpipe) compute where GLSL leaves the result undefined and D3D9 hardware
+    #: (``evaluate``) defines one; ``smcheck run --ub gpu`` runs it (None: the two agree)
+    evaluate_gpu: Callable[..., Any] | None = None
     doc: str = ""
 
     @property
@@ -233,22 +236,25 @@ _OP_LIST = [
     OpDef("dp4", 2, _dot, "alu", result="scalar", encoding="dot", commutative=True, src_widths=(4, 4),
           keeps_nonnegative=True),
     OpDef("rcp", 1, _rcp, "alu", **_SCALAR, keeps_nonnegative=True, doc="1/x; rcp(0) = +inf"),
-    OpDef("rsq", 1, _rsq, "alu", **_SCALAR, nonnegative_result=True, doc="1/sqrt(|x|); rsq(0) = +inf"),
+    OpDef("rsq", 1, _rsq, "alu", **_SCALAR, nonnegative_result=True, doc="1/sqrt(|x|); rsq(0) = +inf",
+          evaluate_gpu=lambda xp, a: 1.0 / xp.sqrt(a)),
     OpDef("exp", 1, lambda xp, a: xp.exp2(a), "alu", **_SCALAR, transcendental=True, flow_weight=4,
           nonnegative_result=True, doc="2^x"),
     OpDef("log", 1, lambda xp, a: xp.log2(xp.abs(a)), "alu", **_SCALAR, transcendental=True, flow_weight=4,
-          doc="log2|x|; log(0) = -inf"),
+          doc="log2|x|; log(0) = -inf", evaluate_gpu=lambda xp, a: xp.log2(a)),
     OpDef("pow", 2, lambda xp, a, b: xp.power(xp.abs(a), b), "alu", **_SCALAR, transcendental=True, flow_weight=9,
-          nonnegative_result=True, dst_not_src=(1,), doc="|a|^b"),
+          nonnegative_result=True, dst_not_src=(1,), doc="|a|^b",
+          evaluate_gpu=lambda xp, a, b: xp.where(a < 0, xp.nan, xp.power(xp.abs(a), b))),
     OpDef("nrm", 1, _nrm, "alu", result="vec3", encoding="fixed3", src_widths=(3,), dst_not_src=(0,),
-          doc="3-component normalize"),
+          doc="3-component normalize", evaluate_gpu=lambda xp, a: a * (1.0 / xp.sqrt(_dot(xp, a, a)))),
     OpDef("sincos", 1, _sincos, "alu", result="sincos", encoding="sincos", can_saturate=False, src_widths=(1,),
           transcendental=True, flow_weight=4, dst_not_src=(0,),
           doc="(cos x, sin x); x must already be range-reduced to [-pi, pi]"),
     OpDef("frc", 1, _frc, "alu", **_ALU_PACKABLE, can_saturate=False, nonnegative_result=True, doc="x - floor(x)"),
     OpDef("min", 2, lambda xp, a, b: xp.minimum(a, b), "alu", **_ALU_PACKABLE, commutative=True,
-          keeps_nonnegative=True),
-    OpDef("max", 2, lambda xp, a, b: xp.maximum(a, b), "alu", **_ALU_PACKABLE, commutative=True),
+          keeps_nonnegative=True, evaluate_gpu=lambda xp, a, b: xp.fmin(a, b)),
+    OpDef("max", 2, lambda xp, a, b: xp.maximum(a, b), "alu", **_ALU_PACKABLE, commutative=True,
+          evaluate_gpu=lambda xp, a, b: xp.fmax(a, b)),
     OpDef("cmp", 3, _cmp, "alu", **_ALU_PACKABLE, doc="a >= 0 ? b : c, per component"),
     OpDef("lrp", 3, _lrp, "alu", **_ALU_PACKABLE, dst_not_src=(0, 2), doc="a*b + (1-a)*c"),
     OpDef("abs", 1, lambda xp, a: xp.abs(a), "alu", **_ALU_PACKABLE, nonnegative_result=True,
